@@ -1,0 +1,4 @@
+file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(momav_analysis STATIC ${SOURCES})
+target_link_libraries(momav_analysis PUBLIC momav_core momav_io)
+set_property(GLOBAL APPEND PROPERTY MOMAV_LAYERS momav_analysis)

@@ -1,0 +1,125 @@
+#include "analysis/efficiency.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fmt/format.h>
+#include <thread>
+
+#include "io/atomic_file.hpp"
+#include "io/errors.hpp"
+#include "io/interrupt.hpp"
+#include "io/progress.hpp"
+
+namespace momav {
+
+HoverLimits efficiency_limits(const Airframe& af, const EfficiencyOptions& opt) {
+  HoverLimits lim;
+  lim.unidirectional = opt.unidirectional;
+  if (opt.max_thrust_N > 0) {
+    if (!(opt.mass_kg > 0)) throw InputError("", "--mass", "needed with --max-thrust (must be > 0)");
+    const double weight_N = opt.mass_kg * af.gravity_m_s2;
+    lim.max_thrust = ArmVector::Constant(af.arm_count(), opt.max_thrust_N / weight_N);
+  }
+  return lim;
+}
+
+EfficiencyMap compute_efficiency(const Airframe& af, const OrientationGrid& grid, const EfficiencyOptions& opt) {
+  const WrenchMap wmap(af, WrenchMap::Options{opt.drag_torque});
+  const HoverProblem problem(wmap, efficiency_limits(af, opt));
+  EfficiencyMap out;
+  out.name = af.name;
+  out.grid = grid;
+  const std::size_t n = grid.points.size();
+  out.points.resize(n);
+
+  int threads = opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = int(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 256)));
+  io::Progress progress("efficiency " + af.name, n, opt.progress);
+  std::atomic<std::size_t> next{0}, ipopt{0};
+  constexpr std::size_t kChunk = 512;
+  auto worker = [&] {
+    for (;;) {
+      if (io::interrupted()) return;
+      const std::size_t begin = next.fetch_add(kChunk);
+      if (begin >= n) return;
+      const std::size_t end = std::min(n, begin + kChunk);
+      for (std::size_t k = begin; k < end; ++k) {
+        const HoverResult r = problem.solve(problem.hover_wrench(grid.points[k].up_body, 1.0), opt.solver);
+        EfficiencyPoint& p = out.points[k];
+        p.status = r.status;
+        p.used_ipopt = r.used_ipopt;
+        if (r.used_ipopt) ipopt.fetch_add(1, std::memory_order_relaxed);
+        if (r.ok()) {
+          p.thrust = r.thrust;
+          const EfficiencyMetrics m = efficiency_metrics(r.thrust, 1.0);
+          p.X1 = m.X1;
+          p.X2 = m.X2;
+        }
+      }
+      progress.advance(end - begin);
+    }
+  };
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  io::throw_if_interrupted();
+  progress.finish();
+  out.ipopt_solves = ipopt.load();
+  return out;
+}
+
+EfficiencySummary summarize(const EfficiencyMap& map) {
+  EfficiencySummary s;
+  s.name = map.name;
+  s.orientations = map.points.size();
+  bool first = true;
+  for (std::size_t k = 0; k < map.points.size(); ++k) {
+    const EfficiencyPoint& p = map.points[k];
+    if (p.status == HoverStatus::Infeasible) ++s.infeasible;
+    if (p.status == HoverStatus::SolverFailed) ++s.failed;
+    if (p.status != HoverStatus::Optimal) continue;
+    ++s.feasible;
+    auto upd = [&](MetricExtremes& e, double v) {
+      if (first || v < e.min) e.min = v, e.argmin = k;
+      if (first || v > e.max) e.max = v, e.argmax = k;
+    };
+    upd(s.X1, p.X1);
+    upd(s.X2, p.X2);
+    first = false;
+  }
+  return s;
+}
+
+void write_efficiency_csv(const EfficiencyMap& map, const std::string& path) {
+  io::AtomicFile f(path);
+  std::ostream& os = f.stream();
+  int arms = 0;
+  for (const auto& p : map.points) arms = std::max(arms, int(p.thrust.size()));
+  os << "roll_deg,pitch_deg,yaw_deg,up_x,up_y,up_z,status,X1,X2";
+  for (int i = 0; i < arms; ++i) os << ",thrust_per_weight_" << i;
+  os << "\n";
+  std::string line;
+  for (std::size_t k = 0; k < map.points.size(); ++k) {
+    const Orientation& o = map.grid.points[k];
+    const EfficiencyPoint& p = map.points[k];
+    line = fmt::format("{:.6g},{:.6g},{:.6g},{:.9f},{:.9f},{:.9f},{}", o.roll_deg, o.pitch_deg, o.yaw_deg,
+                       o.up_body.x(), o.up_body.y(), o.up_body.z(), to_string(p.status));
+    if (p.status == HoverStatus::Optimal) {
+      line += fmt::format(",{:.9f},{:.9f}", p.X1, p.X2);
+      for (int i = 0; i < arms; ++i) line += fmt::format(",{:.9f}", p.thrust(i));
+    } else {
+      line += ",,";
+      for (int i = 0; i < arms; ++i) line += ",";
+    }
+    line += '\n';
+    os << line;
+  }
+  f.commit();
+}
+
+}  // namespace momav

@@ -1,0 +1,107 @@
+// momav efficiency GEOMETRY...: X1/X2 maps over orientations (paper Eqs. 1-3).
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "analysis/efficiency.hpp"
+#include "analysis/efficiency_report.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/common.hpp"
+#include "core/airframe.hpp"
+#include "io/atomic_file.hpp"
+#include "io/data_paths.hpp"
+#include "io/errors.hpp"
+
+namespace momav::cli {
+namespace {
+
+struct Args {
+  std::vector<std::string> geometries;
+  std::string grid = "paper";
+  std::string solver = "auto";
+  std::string out = "results";
+  bool unidirectional = false;
+  double max_thrust = 0;
+  double mass = 0;
+  bool drag = false;
+  bool json = false;
+  bool no_csv = false;
+  int threads = 0;
+};
+
+HoverSolver parse_solver(const std::string& s) {
+  if (s == "auto") return HoverSolver::Auto;
+  if (s == "closed-form") return HoverSolver::ClosedForm;
+  if (s == "ipopt") return HoverSolver::Ipopt;
+  throw InputError("", "--solver", "expected auto, closed-form or ipopt, got '" + s + "'");
+}
+
+void run(const Args& a) {
+  const OrientationGrid grid = make_grid(a.grid);
+  EfficiencyOptions opt;
+  opt.solver = parse_solver(a.solver);
+  opt.unidirectional = a.unidirectional;
+  if (a.max_thrust != 0) opt.max_thrust_N = require_positive(a.max_thrust, "--max-thrust");
+  if (a.mass != 0) opt.mass_kg = require_positive(a.mass, "--mass");
+  opt.drag_torque = a.drag;
+  opt.threads = a.threads;
+  // Load every file first: a bad one fails before any work is done.
+  std::vector<Airframe> frames;
+  for (const auto& g : a.geometries) frames.push_back(load_airframe(io::resolve_data_file(g, "geometries", ".yaml")));
+  for (const auto& f : frames) {
+    if (opt.max_thrust_N > 0 && !(opt.mass_kg > 0) && f.mass_kg) opt.mass_kg = *f.mass_kg;
+    if (opt.drag_torque && !(f.motor.has_thrust() && f.motor.has_torque()))
+      throw InputError(f.source_file, "motor.torque_constant_Nm", "missing (needed with --drag)");
+  }
+  if (!a.no_csv) io::ensure_directory(a.out);
+
+  std::vector<EfficiencySummary> summaries;
+  std::vector<std::string> csv_paths;
+  std::vector<OrientationGrid> grids;
+  for (const auto& f : frames) {
+    const EfficiencyMap map = compute_efficiency(f, grid, opt);
+    std::string path;
+    if (!a.no_csv) {
+      path = (std::filesystem::path(a.out) / efficiency_csv_name(f.name, opt)).string();
+      write_efficiency_csv(map, path);
+    }
+    summaries.push_back(summarize(map));
+    csv_paths.push_back(path);
+  }
+  if (a.json) {
+    nlohmann::json arr = nlohmann::json::array();
+    for (std::size_t k = 0; k < summaries.size(); ++k) {
+      nlohmann::json j = summary_json(summaries[k], grid, opt);
+      j["file"] = frames[k].source_file;
+      if (!csv_paths[k].empty()) j["csv"] = csv_paths[k];
+      arr.push_back(j);
+    }
+    print_json(arr);
+  } else {
+    std::cout << summary_table(summaries, grid);
+    if (!a.no_csv) std::cout << "maps written to " << a.out << "/\n";
+  }
+}
+
+void setup(CLI::App& parent) {
+  auto args = std::make_shared<Args>();
+  CLI::App* c = parent.add_subcommand("efficiency", "X1/X2 flight efficiency maps over orientations (paper Eqs. 1-3)");
+  c->add_option("geometry", args->geometries, "airframe files (or names in geometries/)")->required();
+  c->add_option("--grid", args->grid, "paper | paper:STEP_DEG | sphere:N")->capture_default_str();
+  c->add_option("--solver", args->solver, "auto (closed form where no bound is active, else Ipopt) | closed-form | ipopt")
+      ->capture_default_str();
+  c->add_option("--out", args->out, "directory for the CSV maps")->capture_default_str();
+  c->add_flag("--unidirectional", args->unidirectional, "fixed-tilt propellers push only (thrust >= 0)");
+  c->add_option("--max-thrust", args->max_thrust, "per-motor thrust limit, N (needs --mass or mass_kg in the file)");
+  c->add_option("--mass", args->mass, "mass, kg (with --max-thrust)");
+  c->add_flag("--drag", args->drag, "include propeller drag torque (needs the file's motor constants)");
+  c->add_flag("--json", args->json, "print the summary as JSON on stdout");
+  c->add_flag("--no-csv", args->no_csv, "do not write the CSV maps");
+  c->add_option("--threads", args->threads, "worker threads (0 = all cores)");
+  c->callback([args] { run(*args); });
+}
+
+}  // namespace
+MOMAV_COMMAND("", setup);
+}  // namespace momav::cli

@@ -1,0 +1,183 @@
+// Airframe files (YAML): parsing and validation. Format: docs/airframe-format.md.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/airframe.hpp"
+#include "io/errors.hpp"
+
+namespace momav {
+namespace {
+
+struct Ctx {
+  std::string file;
+};
+
+Eigen::Vector3d read_vec3(const Ctx& c, const YAML::Node& node, const std::string& field) {
+  if (!node.IsSequence()) throw InputError(c.file, field, "expected a list of 3 numbers");
+  if (node.size() != 3)
+    throw InputError(c.file, field, fmt::format("expected 3 numbers, got {}", node.size()));
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) {
+    try {
+      v(k) = node[k].as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(c.file, field, fmt::format("element {} is not a number", k));
+    }
+    if (!std::isfinite(v(k))) throw InputError(c.file, field, fmt::format("element {} is not finite", k));
+  }
+  return v;
+}
+
+Eigen::Vector3d read_direction(const Ctx& c, const YAML::Node& node, const std::string& field) {
+  Eigen::Vector3d v = read_vec3(c, node, field);
+  if (v.norm() < 1e-9) throw InputError(c.file, field, "zero vector");
+  return v.normalized();
+}
+
+double read_number(const Ctx& c, const YAML::Node& node, const std::string& field) {
+  double x;
+  try {
+    x = node.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(c.file, field, "not a number");
+  }
+  if (!std::isfinite(x)) throw InputError(c.file, field, "not finite");
+  return x;
+}
+
+double read_positive(const Ctx& c, const YAML::Node& node, const std::string& field) {
+  const double x = read_number(c, node, field);
+  if (!(x > 0)) throw InputError(c.file, field, "must be > 0");
+  return x;
+}
+
+void check_keys(const Ctx& c, const YAML::Node& map, const std::set<std::string>& allowed,
+                const std::string& where) {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (!allowed.count(key))
+      throw InputError(c.file, where.empty() ? key : where + "." + key, "unknown field");
+  }
+}
+
+// A unit vector orthogonal to the unit vector x (for rotating arms whose file
+// gives no zero-angle thrust direction).
+Eigen::Vector3d any_orthogonal(const Eigen::Vector3d& x) {
+  Eigen::Vector3d e = Eigen::Vector3d::Zero();
+  int k;
+  x.cwiseAbs().minCoeff(&k);
+  e(k) = 1.0;
+  return (e - e.dot(x) * x).normalized();
+}
+
+Arm read_arm(const Ctx& c, const YAML::Node& node, int i, double default_max) {
+  const std::string f = fmt::format("arms[{}]", i);
+  if (!node.IsMap()) throw InputError(c.file, f, "expected a map");
+  check_keys(c, node, {"position_m", "rotation_axis", "thrust_at_zero", "thrust_direction", "spin", "max_thrust_N"},
+             f);
+  Arm arm;
+  if (!node["position_m"]) throw InputError(c.file, f + ".position_m", "missing");
+  arm.position_m = read_vec3(c, node["position_m"], f + ".position_m");
+  const bool rot = bool(node["rotation_axis"]);
+  const bool fix = bool(node["thrust_direction"]);
+  if (rot && fix)
+    throw InputError(c.file, f, "give either rotation_axis (rotating arm) or thrust_direction (fixed arm), not both");
+  if (!rot && !fix)
+    throw InputError(c.file, f + ".rotation_axis", "missing (or thrust_direction for a fixed arm)");
+  if (rot) {
+    arm.kind = ArmKind::Rotating;
+    arm.rotation_axis = read_direction(c, node["rotation_axis"], f + ".rotation_axis");
+    if (node["thrust_at_zero"]) {
+      Eigen::Vector3d z = read_direction(c, node["thrust_at_zero"], f + ".thrust_at_zero");
+      const double d = z.dot(arm.rotation_axis);
+      if (std::abs(d) > 1e-3)
+        throw InputError(c.file, f + ".thrust_at_zero",
+                         fmt::format("not orthogonal to rotation_axis (cosine {:.4f}, at most 0.001)", d));
+      arm.thrust_at_zero = (z - d * arm.rotation_axis).normalized();  // exact orthogonality
+    } else {
+      arm.thrust_at_zero = any_orthogonal(arm.rotation_axis);
+    }
+  } else {
+    if (node["thrust_at_zero"]) throw InputError(c.file, f + ".thrust_at_zero", "only for rotating arms");
+    arm.kind = ArmKind::Fixed;
+    arm.thrust_direction = read_direction(c, node["thrust_direction"], f + ".thrust_direction");
+  }
+  if (node["spin"]) {
+    const double s = read_number(c, node["spin"], f + ".spin");
+    if (s != 1.0 && s != -1.0) throw InputError(c.file, f + ".spin", "must be +1 or -1");
+    arm.spin = int(s);
+  }
+  arm.max_thrust_N = node["max_thrust_N"] ? read_positive(c, node["max_thrust_N"], f + ".max_thrust_N") : default_max;
+  return arm;
+}
+
+}  // namespace
+
+Airframe parse_airframe(const std::string& text, const std::string& origin) {
+  Ctx c{origin};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(origin, "", fmt::format("YAML syntax error at line {}: {}", e.mark.line + 1, e.msg));
+  }
+  if (!root.IsMap()) throw InputError(origin, "", "expected a YAML map at the top level");
+  // Sections read by other layers (flight allocator, pose controller, rendering) are allowed here.
+  check_keys(c, root,
+             {"name", "description", "mass_kg", "inertia_kg_m2", "gravity_m_s2", "motor", "arms", "allocator",
+              "pose_controller", "flight", "render"},
+             "");
+  Airframe a;
+  a.source_file = origin;
+  a.name = std::filesystem::path(origin).stem().string();
+  if (root["name"]) a.title = root["name"].as<std::string>();
+  if (root["description"]) a.description = root["description"].as<std::string>();
+  if (root["mass_kg"]) a.mass_kg = read_positive(c, root["mass_kg"], "mass_kg");
+  if (root["inertia_kg_m2"]) {
+    Eigen::Vector3d I = read_vec3(c, root["inertia_kg_m2"], "inertia_kg_m2");
+    if (!(I.minCoeff() > 0)) throw InputError(origin, "inertia_kg_m2", "every element must be > 0");
+    a.inertia_kg_m2 = I;
+  }
+  if (root["gravity_m_s2"]) a.gravity_m_s2 = read_positive(c, root["gravity_m_s2"], "gravity_m_s2");
+  double default_max = std::numeric_limits<double>::infinity();
+  if (root["motor"]) {
+    const YAML::Node m = root["motor"];
+    if (!m.IsMap()) throw InputError(origin, "motor", "expected a map");
+    check_keys(c, m, {"thrust_constant_N", "torque_constant_Nm", "max_thrust_N", "model"}, "motor");
+    if (m["thrust_constant_N"]) a.motor.thrust_constant_N = read_positive(c, m["thrust_constant_N"], "motor.thrust_constant_N");
+    if (m["torque_constant_Nm"]) a.motor.torque_constant_Nm = read_number(c, m["torque_constant_Nm"], "motor.torque_constant_Nm");
+    if (m["max_thrust_N"]) default_max = read_positive(c, m["max_thrust_N"], "motor.max_thrust_N");
+    if (a.motor.has_torque() && !a.motor.has_thrust())
+      throw InputError(origin, "motor.thrust_constant_N", "missing (needed with torque_constant_Nm)");
+  }
+  if (!root["arms"]) throw InputError(origin, "arms", "missing");
+  const YAML::Node arms = root["arms"];
+  if (!arms.IsSequence()) throw InputError(origin, "arms", "expected a list of arms");
+  for (std::size_t i = 0; i < arms.size(); ++i) a.arms.push_back(read_arm(c, arms[i], int(i), default_max));
+  if (a.motor.has_torque())
+    for (int i = 0; i < a.arm_count(); ++i)
+      if (a.arms[i].spin == 0)
+        throw InputError(origin, fmt::format("arms[{}].spin", i), "missing (needed with motor.torque_constant_Nm)");
+  validate_airframe(a);
+  return a;
+}
+
+Airframe load_airframe(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open airframe file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return parse_airframe(ss.str(), path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("malformed YAML: ") + e.what());
+  }
+}
+
+}  // namespace momav

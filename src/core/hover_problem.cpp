@@ -1,0 +1,64 @@
+#include "core/hover_problem.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace momav {
+
+const char* to_string(HoverStatus s) {
+  switch (s) {
+    case HoverStatus::Optimal: return "optimal";
+    case HoverStatus::Infeasible: return "infeasible";
+    case HoverStatus::SolverFailed: return "solver_failed";
+  }
+  return "?";
+}
+
+HoverProblem::HoverProblem(const WrenchMap& map, HoverLimits limits) : map_(&map), limits_(std::move(limits)) {
+  const Eigen::MatrixXd A = map.matrix();
+  // P = A^T (A A^T)^-1; A has full row rank (validated airframe).
+  const Eigen::Matrix<double, 6, 6> AAt = A * A.transpose();
+  P_ = A.transpose() * AAt.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
+}
+
+Wrench HoverProblem::hover_wrench(const Eigen::Vector3d& up_body, double weight) const {
+  Wrench t;
+  t << weight * up_body, Eigen::Vector3d::Zero();
+  return t;
+}
+
+bool HoverProblem::within_limits(const DofVector& w, double tol) const {
+  const Airframe& af = map_->airframe();
+  for (int i = 0; i < af.arm_count(); ++i) {
+    const int o = map_->offset(i);
+    if (af.arms[i].kind == ArmKind::Fixed) {
+      if (limits_.unidirectional && w(o) < -tol) return false;
+      if (limits_.has_max_thrust() && std::abs(w(o)) > limits_.max_thrust(i) * (1 + tol) + tol) return false;
+    } else if (limits_.has_max_thrust()) {
+      if (std::hypot(w(o), w(o + 1)) > limits_.max_thrust(i) * (1 + tol) + tol) return false;
+    }
+  }
+  return true;
+}
+
+HoverResult HoverProblem::solve(const Wrench& target, HoverSolver solver, const DofVector* warm_start) const {
+  if (solver != HoverSolver::Ipopt) {
+    HoverResult r;
+    r.w = least_norm(target);
+    if (solver == HoverSolver::ClosedForm || within_limits(r.w)) {
+      r.status = HoverStatus::Optimal;
+      r.thrust = map_->thrust_magnitudes(r.w);
+      return r;
+    }
+  }
+  return solve_hover_ipopt(*map_, limits_, target, warm_start);
+}
+
+EfficiencyMetrics efficiency_metrics(const ArmVector& thrust, double weight) {
+  EfficiencyMetrics m;
+  m.X1 = weight / thrust.sum();
+  m.X2 = weight / (double(thrust.size()) * thrust.maxCoeff());
+  return m;
+}
+
+}  // namespace momav

@@ -1,0 +1,5 @@
+file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(momav_io STATIC ${SOURCES})
+target_link_libraries(momav_io PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+set_property(GLOBAL APPEND PROPERTY MOMAV_LAYERS momav_io)
+target_compile_definitions(momav_io PUBLIC MOMAV_SOURCE_DIR="${MOMAV_SOURCE_DIR}")

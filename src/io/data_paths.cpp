@@ -1,0 +1,27 @@
+#include "io/data_paths.hpp"
+
+#include <filesystem>
+
+namespace momav::io {
+
+std::string source_dir() {
+#ifdef MOMAV_SOURCE_DIR
+  return MOMAV_SOURCE_DIR;
+#else
+  return ".";
+#endif
+}
+
+std::string resolve_data_file(const std::string& arg, const std::string& subdir, const std::string& ext) {
+  namespace fs = std::filesystem;
+  if (fs::exists(arg)) return arg;
+  if (arg.find('/') != std::string::npos) return arg;  // a path: let the loader report it missing
+  const std::string file = (fs::path(arg).extension() == ext) ? arg : arg + ext;
+  for (const std::string& base : {std::string("."), source_dir()}) {
+    const fs::path p = fs::path(base) / subdir / file;
+    if (fs::exists(p)) return p.string();
+  }
+  return arg;
+}
+
+}  // namespace momav::io

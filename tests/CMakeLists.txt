@@ -1,0 +1,20 @@
+# One GoogleTest executable per layer folder (tests/<layer>/test_*.cpp), linked
+# against every layer library; ctest discovers each TEST as its own case.
+include(GoogleTest)
+get_property(MOMAV_LAYER_LIBS GLOBAL PROPERTY MOMAV_LAYERS)
+file(GLOB MOMAV_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${MOMAV_TEST_DIRS})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(layer ${dir} NAME)
+    file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${dir}/test_*.cpp)
+    if(TEST_SOURCES)
+      add_executable(test_${layer} ${TEST_SOURCES})
+      target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${MOMAV_SOURCE_DIR}/src)
+      target_link_libraries(test_${layer} PRIVATE ${MOMAV_LAYER_LIBS} GTest::gtest GTest::gtest_main GTest::gmock Threads::Threads)
+      target_compile_definitions(test_${layer} PRIVATE MOMAV_EXE="$<TARGET_FILE:momav>")
+      add_dependencies(test_${layer} momav)
+      gtest_discover_tests(test_${layer} WORKING_DIRECTORY ${MOMAV_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                           PROPERTIES TIMEOUT 900)
+    endif()
+  endif()
+endforeach()
