@@ -1,0 +1,101 @@
+#include "hardware/hardware_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "io/errors.hpp"
+
+namespace momav::hw {
+namespace {
+
+int read_int(const std::string& file, const YAML::Node& n, const std::string& field) {
+  if (!n) throw InputError(file, field, "missing");
+  try {
+    return n.as<int>();
+  } catch (const YAML::Exception&) {
+    throw InputError(file, field, "not an integer");
+  }
+}
+
+double read_positive(const std::string& file, const YAML::Node& n, const std::string& field) {
+  double x;
+  try {
+    x = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(file, field, "not a number");
+  }
+  if (!std::isfinite(x) || !(x > 0)) throw InputError(file, field, "must be a positive number");
+  return x;
+}
+
+std::uint8_t read_address(const std::string& file, const YAML::Node& n, const std::string& field) {
+  const int a = read_int(file, n, field);
+  if (a < 0x03 || a > 0x77) throw InputError(file, field, fmt::format("{} is not a 7-bit I2C slave address (0x03-0x77)", a));
+  return std::uint8_t(a);
+}
+
+template <std::size_t N>
+std::array<int, N> read_arms(const std::string& file, const YAML::Node& n, const std::string& field) {
+  if (!n || !n.IsSequence() || n.size() != N)
+    throw InputError(file, field, fmt::format("expected a list of {} arm indices", N));
+  std::array<int, N> out{};
+  for (std::size_t k = 0; k < N; ++k) {
+    out[k] = read_int(file, n[k], fmt::format("{}[{}]", field, k));
+    if (out[k] < 0 || out[k] >= kMomavArms)
+      throw InputError(file, fmt::format("{}[{}]", field, k), fmt::format("arm index must be 0..{}", kMomavArms - 1));
+  }
+  return out;
+}
+
+}  // namespace
+
+HardwareConfig parse_hardware_config(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, "", std::string("not valid YAML: ") + e.what());
+  }
+  if (!root.IsMap()) throw InputError(file, "", "expected a YAML mapping");
+  HardwareConfig c;
+  c.source_file = file;
+  if (root["bus"]) c.bus = root["bus"].as<std::string>();
+  const YAML::Node m = root["motor_controller"];
+  if (!m || !m.IsMap()) throw InputError(file, "motor_controller", "missing");
+  c.motor_address = read_address(file, m["address"], "motor_controller.address");
+  c.motor_slot_arms = read_arms<kMomavArms>(file, m["slot_arms"], "motor_controller.slot_arms");
+  if (m["failsafe_timeout_s"]) c.failsafe_timeout_s = read_positive(file, m["failsafe_timeout_s"], "motor_controller.failsafe_timeout_s");
+  if (std::set<int>(c.motor_slot_arms.begin(), c.motor_slot_arms.end()).size() != kMomavArms)
+    throw InputError(file, "motor_controller.slot_arms", "must name every arm exactly once");
+
+  const YAML::Node arms = root["arm_controllers"];
+  if (!arms || !arms.IsSequence() || arms.size() != kArmControllers)
+    throw InputError(file, "arm_controllers", fmt::format("expected a list of {} controllers", kArmControllers));
+  std::set<int> seen_arms, seen_addr{c.motor_address};
+  for (int k = 0; k < kArmControllers; ++k) {
+    const std::string f = fmt::format("arm_controllers[{}]", k);
+    c.arm_controllers[k].address = read_address(file, arms[k]["address"], f + ".address");
+    c.arm_controllers[k].slot_arms = read_arms<2>(file, arms[k]["slot_arms"], f + ".slot_arms");
+    if (!seen_addr.insert(c.arm_controllers[k].address).second)
+      throw InputError(file, f + ".address", "address used twice");
+    for (int a : c.arm_controllers[k].slot_arms)
+      if (!seen_arms.insert(a).second) throw InputError(file, f + ".slot_arms", fmt::format("arm {} assigned twice", a));
+  }
+  if (root["watchdog_hold_s"]) c.watchdog_hold_s = read_positive(file, root["watchdog_hold_s"], "watchdog_hold_s");
+  return c;
+}
+
+HardwareConfig load_hardware_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open hardware file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_hardware_config(ss.str(), path);
+}
+
+}  // namespace momav::hw

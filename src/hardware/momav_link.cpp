@@ -1,0 +1,76 @@
+#include "hardware/momav_link.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+namespace momav::hw {
+
+void LinkError::describe(char* buf, int size) const {
+  if (!failed) {
+    std::snprintf(buf, std::size_t(size), "ok");
+  } else if (result < 0) {
+    std::snprintf(buf, std::size_t(size), "I2C %s 0x%02x failed: %s", write ? "write to" : "read from", address,
+                  std::strerror(-result));
+  } else {
+    std::snprintf(buf, std::size_t(size), "I2C short %s 0x%02x: %d of %d bytes", write ? "write to" : "read from",
+                  address, result, expected);
+  }
+}
+
+LinkError MomavLink::check(std::uint8_t addr, bool write, int result, int expected) const {
+  LinkError e;
+  if (result == expected) return e;
+  e.failed = true;
+  e.address = addr;
+  e.write = write;
+  e.result = result;
+  e.expected = expected;
+  return e;
+}
+
+int MomavLink::probe_all() {
+  const auto& c = codec_.config();
+  if (!bus_.probe(c.motor_address)) return c.motor_address;
+  for (const auto& a : c.arm_controllers)
+    if (!bus_.probe(a.address)) return a.address;
+  return -1;
+}
+
+LinkError MomavLink::write_throttles(const ArmArray& throttle) {
+  const ThrottlePacket p = codec_.encode_throttles(throttle);
+  const auto addr = codec_.config().motor_address;
+  return check(addr, true, bus_.write(addr, p.data(), int(p.size())), int(p.size()));
+}
+
+LinkError MomavLink::write_arm_setpoints(const ArmArray& angle) {
+  for (int k = 0; k < kArmControllers; ++k) {
+    const ArmSetpointPacket p = codec_.encode_arm_setpoints(k, angle);
+    const auto addr = codec_.config().arm_controllers[k].address;
+    const LinkError e = check(addr, true, bus_.write(addr, p.data(), int(p.size())), int(p.size()));
+    if (e.failed) return e;
+  }
+  return {};
+}
+
+LinkError MomavLink::read_state(HardwareState& out) {
+  const auto& c = codec_.config();
+  TelemetryPacket t{};
+  LinkError e = check(c.motor_address, false, bus_.read(c.motor_address, t.data(), int(t.size())), int(t.size()));
+  if (e.failed) return e;
+  out.motor = codec_.decode_telemetry(t);
+  for (int k = 0; k < kArmControllers; ++k) {
+    ArmStatePacket p{};
+    const auto addr = c.arm_controllers[k].address;
+    e = check(addr, false, bus_.read(addr, p.data(), int(p.size())), int(p.size()));
+    if (e.failed) return e;
+    const ArmControllerState s = codec_.decode_arm_state(p);
+    for (int slot = 0; slot < 2; ++slot) {
+      out.arm_position_rad[c.arm_controllers[k].slot_arms[slot]] = s.position_rad[slot];
+      out.arm_output[c.arm_controllers[k].slot_arms[slot]] = s.output[slot];
+    }
+    out.arm_watchdog[k] = s.watchdog;
+  }
+  return {};
+}
+
+}  // namespace momav::hw

@@ -1,0 +1,50 @@
+#pragma once
+// Talking to the four MOMAV controllers over an I2cBus: one cycle writes the
+// throttles and arm set-points and reads telemetry and arm states. Every
+// transfer is checked for errors and exact length; the first failure stops
+// the cycle and is reported (the flight loop latches it). No allocation.
+#include <cstdint>
+
+#include "hardware/i2c_bus.hpp"
+#include "hardware/momav_codec.hpp"
+
+namespace momav::hw {
+
+struct LinkError {
+  bool failed = false;
+  std::uint8_t address = 0;
+  bool write = false;  // write or read
+  int result = 0;      // -errno, or the byte count of a short transfer
+  int expected = 0;
+  // "write to 0x09 failed: Input/output error" / "short read from 0x10: 19 of 20 bytes"
+  void describe(char* buf, int size) const;
+};
+
+struct HardwareState {
+  MotorTelemetry motor;
+  ArmArray arm_position_rad{};  // arm order
+  ArmArray arm_output{};        // arm order
+  bool arm_watchdog[kArmControllers] = {false, false, false};
+  bool any_watchdog() const { return motor.watchdog || arm_watchdog[0] || arm_watchdog[1] || arm_watchdog[2]; }
+};
+
+class MomavLink {
+ public:
+  MomavLink(I2cBus& bus, const HardwareConfig& config) : bus_(bus), codec_(config) {}
+  const MomavCodec& codec() const { return codec_; }
+
+  // Probes the four controllers; returns the address of the first that did
+  // not answer, or -1 when all did.
+  int probe_all();
+  // Throttles (clamped to [0, 1] by the codec) to the motor controller.
+  LinkError write_throttles(const ArmArray& throttle);
+  LinkError write_arm_setpoints(const ArmArray& angle_rad);
+  LinkError read_state(HardwareState& out);
+
+ private:
+  LinkError check(std::uint8_t addr, bool write, int result, int expected) const;
+  I2cBus& bus_;
+  MomavCodec codec_;
+};
+
+}  // namespace momav::hw
