@@ -1,5 +1,5 @@
-# One GoogleTest executable per layer folder (tests/<layer>/test_*.cpp), linked
-# against every layer library; ctest discovers each TEST as its own case.
+# One GoogleTest executable per layer folder (tests/<layer>/test_*.cpp);
+# ctest discovers each TEST as its own case.
 include(GoogleTest)
 get_property(MOMAV_LAYER_LIBS GLOBAL PROPERTY MOMAV_LAYERS)
 file(GLOB MOMAV_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -10,7 +10,14 @@ foreach(dir ${MOMAV_TEST_DIRS})
     if(TEST_SOURCES)
       add_executable(test_${layer} ${TEST_SOURCES})
       target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${MOMAV_SOURCE_DIR}/src)
-      target_link_libraries(test_${layer} PRIVATE ${MOMAV_LAYER_LIBS} GTest::gtest GTest::gtest_main GTest::gmock Threads::Threads)
+      # A layer's tests link that layer (and, through it, the layers below);
+      # folders that are not a layer (e.g. cli: tests that run the binary) link io only.
+      if(TARGET momav_${layer})
+        set(test_libs momav_${layer})
+      else()
+        set(test_libs momav_io)
+      endif()
+      target_link_libraries(test_${layer} PRIVATE ${test_libs} GTest::gtest GTest::gtest_main GTest::gmock Threads::Threads)
       target_compile_definitions(test_${layer} PRIVATE MOMAV_EXE="$<TARGET_FILE:momav>")
       add_dependencies(test_${layer} momav)
       gtest_discover_tests(test_${layer} WORKING_DIRECTORY ${MOMAV_SOURCE_DIR} DISCOVERY_TIMEOUT 60

@@ -45,6 +45,7 @@ EfficiencyMap compute_efficiency(const Airframe& af, const OrientationGrid& grid
       if (begin >= n) return;
       const std::size_t end = std::min(n, begin + kChunk);
       for (std::size_t k = begin; k < end; ++k) {
+        if (io::interrupted()) return;
         const HoverResult r = problem.solve(problem.hover_wrench(grid.points[k].up_body, 1.0), opt.solver);
         EfficiencyPoint& p = out.points[k];
         p.status = r.status;

@@ -1,0 +1,164 @@
+// The CLI as a user meets it: JSON contract, CSV output, bad input, --help on
+// every subcommand, interruption.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "test_support.hpp"
+
+using momav::test::run_momav;
+namespace fs = std::filesystem;
+
+namespace {
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+}  // namespace
+
+TEST(CliEfficiency, JsonContract) {
+  const std::string out = momav::test::temp_dir("eff_json");
+  const auto r = run_momav("efficiency hex_rot tet_rot --grid sphere:500 --json --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);  // stdout holds only JSON
+  ASSERT_TRUE(j.is_array());
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["name"], "hex_rot");
+  EXPECT_EQ(j[1]["name"], "tet_rot");
+  for (const auto& g : j)
+    for (const char* m : {"X1", "X2"}) {
+      ASSERT_TRUE(g[m].is_object());
+      EXPECT_TRUE(g[m]["min"].is_number());
+      EXPECT_TRUE(g[m]["max"].is_number());
+      EXPECT_TRUE(g[m]["argmin"]["roll_deg"].is_number());
+      EXPECT_TRUE(g[m]["argmin"]["pitch_deg"].is_number());
+      EXPECT_LE(g[m]["min"].get<double>(), g[m]["max"].get<double>());
+    }
+  // hex_rot: level flight uses all six motors fully (X1 = X2 = 1); X2 min 0.5.
+  EXPECT_NEAR(j[0]["X2"]["max"].get<double>(), 1.0, 0.01);
+  EXPECT_NEAR(j[0]["X2"]["min"].get<double>(), 0.5, 0.01);
+  // The CSV map: header + one row per orientation.
+  std::ifstream csv(out + "/efficiency_hex_rot.csv");
+  ASSERT_TRUE(csv.good());
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("roll_deg,pitch_deg,yaw_deg,up_x,up_y,up_z,status,X1,X2", 0), 0u);
+  int rows = 0;
+  std::string line;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 500);
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+}
+
+TEST(CliEfficiency, UnidirectionalInfeasibleIsNotANumber) {
+  const std::string out = momav::test::temp_dir("eff_uni");
+  const auto r = run_momav("-q efficiency hex_fix --grid sphere:40 --unidirectional --json --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j[0]["infeasible"].get<int>(), 0);
+  std::ifstream csv(out + "/efficiency_hex_fix_unidirectional.csv");
+  ASSERT_TRUE(csv.good());
+  std::string line;
+  std::getline(csv, line);
+  int infeasible = 0;
+  while (std::getline(csv, line)) {
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+    if (line.find(",infeasible,") != std::string::npos) ++infeasible;
+  }
+  EXPECT_EQ(infeasible, j[0]["infeasible"].get<int>());
+}
+
+TEST(CliEfficiency, BadInputExitsTwoWithOneClearLine) {
+  const std::string dir = momav::test::temp_dir("eff_bad");
+  {
+    std::ofstream f(dir + "/broken.yaml");
+    f << "arms:\n  - position_m: [1, 0, 0]\n    rotation_axis: [1, 0]\n";
+  }
+  {
+    std::ofstream f(dir + "/underactuated.yaml");
+    f << "arms:\n  - position_m: [1, 0, 0]\n    rotation_axis: [1, 0, 0]\n"
+         "  - position_m: [-1, 0, 0]\n    rotation_axis: [-1, 0, 0]\n";
+  }
+  struct Case {
+    std::string args, must_contain;
+  } cases[] = {
+      {"efficiency " + dir + "/missing.yaml", "missing.yaml"},
+      {"efficiency " + dir + "/broken.yaml --out " + dir, "arms[0].rotation_axis"},
+      {"efficiency " + dir + "/underactuated.yaml --out " + dir, "not fully actuated"},
+      {"efficiency oct_rot --grid sphere:0 --out " + dir, "--grid"},
+      {"efficiency oct_rot --solver magic --out " + dir, "--solver"},
+      {"efficiency oct_rot --max-thrust 5 --out " + dir, "--mass"},
+      {"efficiency oct_rot --max-thrust -5 --mass 2 --out " + dir, "--max-thrust"},
+      {"efficiency oct_rot --drag --out " + dir, "torque_constant_Nm"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_momav("-q " + c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.must_contain), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  // Nothing was written for the failed runs.
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().extension(), ".yaml") << e.path();
+}
+
+TEST(CliEfficiency, InterruptLeavesNoHalfWrittenFile) {
+  const std::string dir = momav::test::temp_dir("eff_int");
+  const std::string exe = MOMAV_EXE;
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    freopen("/dev/null", "w", stdout);
+    freopen("/dev/null", "w", stderr);
+    execl(exe.c_str(), exe.c_str(), "efficiency", "oct_fix", "--grid", "sphere:2000000", "--unidirectional",
+          "--out", dir.c_str(), (char*)nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(pid, SIGINT);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 130);
+  EXPECT_TRUE(fs::is_empty(dir)) << "left files in " << dir;
+}
+
+TEST(CliEfficiency, EverySubcommandHasHelp) {
+  const auto top = run_momav("--help");
+  ASSERT_EQ(top.status, 0);
+  std::stringstream ss(top.out);
+  std::string line;
+  bool in_sub = false;
+  std::vector<std::string> names;
+  while (std::getline(ss, line)) {
+    if (line.rfind("Subcommands:", 0) == 0 || line.rfind("SUBCOMMANDS:", 0) == 0) {
+      in_sub = true;
+      continue;
+    }
+    if (in_sub && line.size() > 2 && line[0] == ' ') {
+      std::stringstream ls(line);
+      std::string name;
+      ls >> name;
+      names.push_back(name);
+    }
+  }
+  ASSERT_FALSE(names.empty()) << top.out;
+  EXPECT_NE(std::find(names.begin(), names.end(), "efficiency"), names.end());
+  for (const auto& n : names) {
+    const auto r = run_momav(n + " --help");
+    EXPECT_EQ(r.status, 0) << n << ": " << r.err;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << n;
+  }
+  const auto b = run_momav("bench efficiency --help");
+  EXPECT_EQ(b.status, 0);
+  EXPECT_EQ(run_momav("no-such-command").status, 2);
+}
