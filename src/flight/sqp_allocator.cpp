@@ -1,0 +1,282 @@
+// The paper's SQP allocator and its guarded variant (flight/sqp_allocator.hpp).
+#include "flight/sqp_allocator.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+namespace momav {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+SqpAllocator::SqpAllocator(const Airframe& airframe, const AllocatorSettings& settings)
+    : model_(airframe, settings) {
+  const int n = model_.arms();
+  H_.resize(2 * n + 6, 2 * n + 6);
+  K_.resize(2 * n + 6);
+  step_.resize(2 * n + 6);
+  lu_ = Eigen::PartialPivLU<Kkt>(2 * n + 6);
+  reset();
+}
+
+void SqpAllocator::reset() {
+  const int n = model_.arms();
+  out_ = AllocatorOutput{};
+  out_.throttle = ArmVector::Zero(n);
+  out_.arm_angle_rad = ArmVector::Zero(n);
+  stats_ = AllocatorStats{};
+  u_ = ArmVector::Zero(n);
+  a_ = ArmVector::Zero(n);
+  a_prev_ = ArmVector::Zero(n);
+  lambda_.setZero();
+  have_prev_ = false;
+  have_history_ = false;
+  fault_ = false;
+  consecutive_failures_ = 0;
+  rho_ = 0;
+}
+
+void SqpAllocator::reset(const ArmVector& arm_angle_rad) {
+  reset();
+  if (arm_angle_rad.size() == model_.arms() && arm_angle_rad.allFinite()) {
+    a_prev_ = arm_angle_rad;
+    have_history_ = true;
+  }
+}
+
+// Least-squares multipliers for the stationarity condition
+// J^T l = -grad O, J = [G_u G_a]: a consistent lambda for a new start point.
+void SqpAllocator::estimate_multipliers(double dt) {
+  model_.objective_derivatives(u_, a_, a_prev_, dt, od_);
+  model_.constraint_jacobian(u_, a_, Gu_, Ga_);
+  const Eigen::Matrix<double, 6, 6> JJt = Gu_ * Gu_.transpose() + Ga_ * Ga_.transpose();
+  const Vec6 Jg = Gu_ * od_.Ou + Ga_ * od_.Oa;
+  lambda_ = -JJt.ldlt().solve(Jg);
+  if (!lambda_.allFinite()) lambda_.setZero();
+}
+
+void SqpAllocator::initialize_from_pinv(const Wrench& t) {
+  model_.pseudoinverse(t, have_history_ ? &a_prev_ : nullptr, u_, a_);
+  if (!have_history_) {
+    a_prev_ = a_;
+    have_history_ = true;
+  }
+}
+
+double SqpAllocator::merit(const ArmVector& u, const ArmVector& a, const Wrench& t, double dt,
+                           double rho) const {
+  return model_.objective(u, a, a_prev_, dt) + rho * model_.constraint(u, a, t).lpNorm<1>();
+}
+
+// Alg. 1 as written: the full KKT matrix H (Eq. H) and K (Eq. K), solved by
+// PartialPivLU as on the drone.
+bool SqpAllocator::direction_paper(const Wrench& t, double dt, ArmVector& du, ArmVector& da, Vec6& dl) {
+  const int n = model_.arms();
+  model_.objective_derivatives(u_, a_, a_prev_, dt, od_);
+  model_.constraint_jacobian(u_, a_, Gu_, Ga_, &Gua_, &Gaa_);
+  const Wrench G = model_.constraint(u_, a_, t);
+  H_.setZero();
+  for (int i = 0; i < n; ++i) {
+    const double hua = Gua_.col(i).dot(lambda_);
+    H_(i, i) = od_.Ouu(i);
+    H_(i, n + i) = hua;
+    H_(n + i, i) = hua;
+    H_(n + i, n + i) = od_.Oaa(i) + Gaa_.col(i).dot(lambda_);
+  }
+  H_.block(2 * n, 0, 6, n) = Gu_;
+  H_.block(2 * n, n, 6, n) = Ga_;
+  H_.block(0, 2 * n, n, 6) = Gu_.transpose();
+  H_.block(n, 2 * n, n, 6) = Ga_.transpose();
+  K_.head(n) = od_.Ou + Gu_.transpose() * lambda_;
+  K_.segment(n, n) = od_.Oa + Ga_.transpose() * lambda_;
+  K_.tail(6) = G;
+  lu_.compute(H_);
+  step_ = -lu_.solve(K_);
+  du = step_.head(n);
+  da = step_.segment(n, n);
+  dl = step_.tail(6);
+  return step_.allFinite();
+}
+
+// The guarded direction: the same KKT system with each arm's 2 x 2 Hessian
+// block (u_i, a_i) made positive definite (it is indefinite when the
+// constraint curvature G_aa : lambda outweighs the arm-velocity weight, e.g.
+// at an idle arm), solved through the 6 x 6 Schur complement. The fixed
+// point (K = 0) is unchanged; the direction is then a descent direction of
+// the l1 merit function.
+bool SqpAllocator::direction_guarded(const Wrench& t, double dt, ArmVector& du, ArmVector& da, Vec6& dl) {
+  const int n = model_.arms();
+  model_.objective_derivatives(u_, a_, a_prev_, dt, od_);
+  model_.constraint_jacobian(u_, a_, Gu_, Ga_, &Gua_, &Gaa_);
+  const Wrench G = model_.constraint(u_, a_, t);
+  const AllocatorSettings& s = model_.settings();
+  // Curvature floor on the arm-angle direction: the arm-velocity weight's own
+  // curvature, or a small multiple of the throttle weight when aw = 0.
+  const double floor_aa = std::max(2 * s.aw / (dt * dt), 1e-6 * s.uw);
+  // Per arm: W_i^-1 (symmetric 2 x 2), gradient g_i of the Lagrangian.
+  ArmVector w11(n), w12(n), w22(n), gu(n), ga(n);
+  Eigen::Matrix<double, 6, 6> S = Eigen::Matrix<double, 6, 6>::Zero();
+  Vec6 r = G;  // S dl = G - J W^-1 g
+  for (int i = 0; i < n; ++i) {
+    const double huu = od_.Ouu(i);  // >= 2 uw > 0
+    const double hua = Gua_.col(i).dot(lambda_);
+    double haa = od_.Oaa(i) + Gaa_.col(i).dot(lambda_);
+    const double schur = haa - hua * hua / huu;
+    if (schur < floor_aa) haa += floor_aa - schur;
+    const double det = huu * haa - hua * hua;
+    w11(i) = haa / det;
+    w12(i) = -hua / det;
+    w22(i) = huu / det;
+    gu(i) = od_.Ou(i) + Gu_.col(i).dot(lambda_);
+    ga(i) = od_.Oa(i) + Ga_.col(i).dot(lambda_);
+    const Wrench cu = Gu_.col(i), ca = Ga_.col(i);
+    S.noalias() += w11(i) * cu * cu.transpose() + w12(i) * (cu * ca.transpose() + ca * cu.transpose()) +
+                   w22(i) * ca * ca.transpose();
+    r -= cu * (w11(i) * gu(i) + w12(i) * ga(i)) + ca * (w12(i) * gu(i) + w22(i) * ga(i));
+  }
+  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(S);
+  if (llt.info() != Eigen::Success) return false;
+  dl = llt.solve(r);
+  du.resize(n);
+  da.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double hu = gu(i) + Gu_.col(i).dot(dl);
+    const double ha = ga(i) + Ga_.col(i).dot(dl);
+    du(i) = -(w11(i) * hu + w12(i) * ha);
+    da(i) = -(w12(i) * hu + w22(i) * ha);
+  }
+  return du.allFinite() && da.allFinite() && dl.allFinite();
+}
+
+const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
+  const int n = model_.arms();
+  const AllocatorSettings& s = model_.settings();
+  ++stats_.solves;
+  if (fault_) {  // latched until reset()
+    out_.throttle.setZero();
+    out_.status = AllocatorStatus::Fault;
+    out_.fault = true;
+    out_.iterations = 0;
+    return out_;
+  }
+  const Wrench t = body_wrench(in);
+  const double dt = in.dt_s;
+  const bool input_ok = t.allFinite() && std::isfinite(dt) && dt > 0;
+
+  bool ok = input_ok;
+  int iter = 0;
+  bool converged = false;
+  if (ok) {
+    if (!have_prev_) {
+      initialize_from_pinv(t);
+      estimate_multipliers(dt);
+    } else {
+      a_prev_ = out_.arm_angle_rad;  // the arm velocity is measured from the previous output
+      u_ = out_.throttle;
+      a_ = out_.arm_angle_rad;
+    }
+    const bool paper = s.variant == SqpVariant::Paper;
+    double O_prev = model_.objective(u_, a_, a_prev_, dt);
+    ArmVector du, da;
+    Vec6 dl;
+    while (iter < s.max_iter) {
+      ++iter;
+      const bool dir_ok = paper ? direction_paper(t, dt, du, da, dl) : direction_guarded(t, dt, du, da, dl);
+      if (!dir_ok) {
+        ok = false;
+        break;
+      }
+      const double max_da = da.cwiseAbs().maxCoeff(), max_du = du.cwiseAbs().maxCoeff();
+      double alpha = 1.0;
+      if (max_da > 0) alpha = std::min(alpha, s.da_max_rad / max_da);
+      if (max_du > 0) alpha = std::min(alpha, s.du_max / max_du);
+      if (!paper) {
+        // l1 merit O + rho ||G||_1, rho above the new multipliers' size;
+        // backtrack (Armijo) from the step limit.
+        const Vec6 l_new = lambda_ + dl;
+        rho_ = std::max(rho_, 1.5 * l_new.cwiseAbs().maxCoeff() + 1e-6);
+        const Wrench G0 = model_.constraint(u_, a_, t);
+        const double phi0 = model_.objective(u_, a_, a_prev_, dt) + rho_ * G0.lpNorm<1>();
+        const double dphi = od_.Ou.dot(du) + od_.Oa.dot(da) - rho_ * G0.lpNorm<1>();
+        if (dphi < 0) {
+          for (int k = 0; k < 10; ++k) {
+            const ArmVector ut = u_ + alpha * du, at = a_ + alpha * da;
+            if (merit(ut, at, t, dt, rho_) <= phi0 + 1e-4 * alpha * dphi) break;
+            alpha *= 0.5;
+          }
+        }
+      }
+      u_ += alpha * du;
+      a_ += alpha * da;
+      lambda_ += alpha * dl;
+      const double O = model_.objective(u_, a_, a_prev_, dt);
+      const double Gn = model_.constraint(u_, a_, t).norm();
+      if (!std::isfinite(O) || !std::isfinite(Gn)) {
+        ok = false;
+        break;
+      }
+      const double rel = O > 0 ? std::abs(O - O_prev) / O : std::abs(O - O_prev);
+      if (rel < s.tol_O && Gn < s.tol_G) {
+        converged = true;
+        break;
+      }
+      O_prev = O;
+    }
+    if (ok && !converged) {
+      ok = false;
+      ++stats_.max_iter_hits;
+      out_.hit_max_iter = true;
+    } else {
+      out_.hit_max_iter = false;
+    }
+    if (ok && (u_.minCoeff() < 0.0 || u_.maxCoeff() > 1.0)) ok = false;
+    if (!u_.allFinite() || !a_.allFinite() || !lambda_.allFinite()) {
+      ok = false;
+      ++stats_.nonfinite;
+    }
+  } else {
+    ++stats_.nonfinite;
+    out_.hit_max_iter = false;
+  }
+
+  out_.iterations = iter;
+  if (ok) {
+    consecutive_failures_ = 0;
+    out_.status = AllocatorStatus::Converged;
+  } else {
+    ++consecutive_failures_;
+    ++stats_.fallbacks;
+    out_.status = AllocatorStatus::Fallback;
+    if (input_ok) {
+      // The pseudoinverse answer, unwrapped against the previous output.
+      const ArmVector ref = have_prev_ ? out_.arm_angle_rad : a_prev_;
+      model_.pseudoinverse(t, have_history_ || have_prev_ ? &ref : nullptr, u_, a_);
+      if (!u_.allFinite() || !a_.allFinite()) {
+        u_.setZero();
+        a_ = ref;
+      }
+      estimate_multipliers(dt);
+    } else {
+      u_.setZero();
+      if (have_prev_) a_ = out_.arm_angle_rad;
+      lambda_.setZero();
+    }
+    if (consecutive_failures_ >= s.max_fail) {
+      fault_ = true;
+      ++stats_.faults;
+      u_.setZero();
+      out_.status = AllocatorStatus::Fault;
+    }
+  }
+  for (int i = 0; i < n; ++i) out_.throttle(i) = std::clamp(u_(i), 0.0, 1.0);
+  if (!out_.throttle.allFinite()) out_.throttle.setZero();
+  out_.arm_angle_rad = a_;
+  out_.fault = fault_;
+  out_.consecutive_failures = consecutive_failures_;
+  out_.residual = input_ok ? (model_.wrench(out_.throttle, a_) - t).norm() : 0.0;
+  out_.objective = input_ok ? model_.objective(out_.throttle, a_, a_prev_, dt) : 0.0;
+  have_prev_ = a_.allFinite();
+  return out_;
+}
+
+}  // namespace momav

@@ -1,0 +1,76 @@
+#pragma once
+// The paper's SQP control allocation (Section IV, Alg. 1): Newton steps on the
+// first-order optimality conditions of flight/allocation_model.hpp's problem,
+//   H [du; da; dl] = -K,  K = [O_u + G_u^T l; O_a + G_a^T l; G],
+// step scaled by alpha = min(1, da_max / max|da|, du_max / max|du|), warm start
+// from the previous solution, stop when |O - O_prev| / O < tol_O and
+// ||G|| < tol_G, at most max_iter iterations. A failed solve (no convergence,
+// NaN, a throttle outside [0, 1]) is answered by the pseudoinverse
+// allocation; after max_fail consecutive failures the throttles are zero and
+// the fault is latched until reset().
+//
+// settings.variant selects the iteration:
+//   * Paper: Alg. 1 as written (full KKT matrix, PartialPivLU, alpha only);
+//   * Guarded (default): the same fixed point, with the safeguards described
+//     in docs/allocator.md (convexified per-arm Hessian blocks, an l1-merit
+//     backtracking line search inside alpha, a Schur-complement solve).
+#include <Eigen/LU>
+
+#include "flight/allocation_model.hpp"
+#include "flight/allocator.hpp"
+
+namespace momav {
+
+class SqpAllocator final : public Allocator {
+ public:
+  SqpAllocator(const Airframe& airframe, const AllocatorSettings& settings = {});
+  const AllocatorOutput& allocate(const AllocatorInput& in) override;
+  void reset() override;
+  void reset(const ArmVector& arm_angle_rad) override;
+  const AllocatorOutput& last() const override { return out_; }
+  const AllocatorStats& stats() const override { return stats_; }
+  const char* name() const override {
+    return model_.settings().variant == SqpVariant::Paper ? "sqp-paper" : "sqp";
+  }
+  const AllocationModel& model() const { return model_; }
+  // Lagrange multipliers of the last solve (6).
+  const Eigen::Matrix<double, 6, 1>& multipliers() const { return lambda_; }
+
+  // Solves from the pseudoinverse start (no history: arm velocity terms zero
+  // at the start), as `momav allocate` does. Same as reset() + allocate().
+  const AllocatorOutput& solve_once(const AllocatorInput& in) {
+    reset();
+    return allocate(in);
+  }
+
+ private:
+  using Kkt = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2 * kMaxArms + 6, 2 * kMaxArms + 6>;
+  using KktVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * kMaxArms + 6, 1>;
+
+  // One Newton direction at (u_, a_, lambda_); returns false on a singular system.
+  bool direction_paper(const Wrench& t, double dt, ArmVector& du, ArmVector& da, Eigen::Matrix<double, 6, 1>& dl);
+  bool direction_guarded(const Wrench& t, double dt, ArmVector& du, ArmVector& da,
+                         Eigen::Matrix<double, 6, 1>& dl);
+  void estimate_multipliers(double dt);
+  void initialize_from_pinv(const Wrench& t);
+  double merit(const ArmVector& u, const ArmVector& a, const Wrench& t, double dt, double rho) const;
+
+  AllocationModel model_;
+  AllocatorOutput out_;
+  AllocatorStats stats_;
+  ArmVector u_, a_, a_prev_;
+  Eigen::Matrix<double, 6, 1> lambda_ = Eigen::Matrix<double, 6, 1>::Zero();
+  bool have_prev_ = false;      // a previous solution exists (warm start)
+  bool have_history_ = false;   // a_prev_ holds angles to unwrap against
+  bool fault_ = false;
+  int consecutive_failures_ = 0;
+  double rho_ = 0;  // l1 merit penalty parameter (guarded)
+  // Work space (members, so a solve allocates nothing).
+  ObjectiveDerivatives od_;
+  ArmJacobian Gu_, Ga_, Gua_, Gaa_;
+  Kkt H_;
+  KktVector K_, step_;
+  Eigen::PartialPivLU<Kkt> lu_;
+};
+
+}  // namespace momav
