@@ -33,3 +33,7 @@ add_subdirectory(src)
 
 enable_testing()
 add_subdirectory(tests)
+
+# A probe that shows why Ipopt calls are serialized (docs/efficiency.md); not run by ctest.
+add_executable(ipopt_thread_probe EXCLUDE_FROM_ALL bench/ipopt_thread_probe.cpp)
+target_link_libraries(ipopt_thread_probe PRIVATE PkgConfig::IPOPT Threads::Threads)
