@@ -1,0 +1,35 @@
+#pragma once
+// One propulsion unit for the simulator: throttle u in [0, 1] -> thrust and
+// drag torque. Linear in the throttle with the airframe's constants
+// (mu = 13 N, tau = 0.18 Nm on MOMAV), optionally with a first-order spin-up
+// lag. Current and rpm are only for the simulated telemetry: current from
+// power ~ thrust^1.5 scaled to the thrust stand's 22.8 A at 80 % throttle,
+// rpm ~ sqrt(thrust). docs/flight.md.
+namespace momav::sim {
+
+struct MotorParams {
+  double thrust_constant_N = 13.0;
+  double torque_constant_Nm = 0.18;
+  double time_constant_s = 0.02;   // spin-up lag (assumed; 0 = instantaneous)
+  double current_at_full_A = 31.9; // 22.8 A at u = 0.8: 22.8 / 0.8^1.5
+  double rpm_at_full = 17000;
+};
+
+class MotorModel {
+ public:
+  explicit MotorModel(MotorParams p = {}) : p_(p) {}
+  void step(double throttle, double dt_s);
+  void reset(double throttle = 0) { u_eff_ = throttle; }
+  double thrust_N() const { return p_.thrust_constant_N * u_eff_; }
+  double torque_Nm() const { return p_.torque_constant_Nm * u_eff_; }  // magnitude, along s_i n_i
+  double current_A() const;
+  double rpm() const;
+  double effective_throttle() const { return u_eff_; }
+  const MotorParams& params() const { return p_; }
+
+ private:
+  MotorParams p_;
+  double u_eff_ = 0;
+};
+
+}  // namespace momav::sim
