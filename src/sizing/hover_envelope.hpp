@@ -1,0 +1,41 @@
+#pragma once
+// The hover envelope of an airframe for sizing: worst- and best-case X2 over
+// all orientations (paper Eq. 3) and the per-motor thrust distribution at each
+// sampled orientation (for hover power).
+//
+// x2_range() is the one place that decides where X2 extremes come from. Now:
+// the extremes of compute_efficiency over the paper grid (2 degree roll x
+// pitch) plus a Fibonacci sphere of gravity directions ("grid" source). When
+// the exact worst case (analysis/worst_case.hpp) lands, switch here.
+#include <string>
+#include <vector>
+
+#include "core/airframe.hpp"
+
+namespace momav::sizing {
+
+struct X2Range {
+  double min = 0, max = 0;
+  double min_roll_deg = 0, min_pitch_deg = 0, max_roll_deg = 0, max_pitch_deg = 0;
+  std::string source;  // e.g. "grid:paper+sphere:2000"
+};
+
+struct HoverEnvelope {
+  X2Range x2;
+  // Per orientation: thrust of each motor in units of the weight (sum of
+  // vectors = m g = 1), feasible orientations only.
+  std::vector<std::vector<double>> thrust_per_weight;
+  std::size_t orientations = 0, infeasible = 0;
+};
+
+struct EnvelopeOptions {
+  int sphere_points = 2000;
+  bool paper_grid = true;
+  bool progress = true;
+};
+
+// Throws InputError when no sampled orientation can hover.
+HoverEnvelope hover_envelope(const Airframe& af, const EnvelopeOptions& opt = {});
+X2Range x2_range(const Airframe& af, const EnvelopeOptions& opt = {});
+
+}  // namespace momav::sizing
