@@ -1,0 +1,75 @@
+#pragma once
+// The flight log: one row per control tick, kept in memory (capacity reserved
+// before the flight, so the loop never allocates) and written as CSV after
+// it; event lines (arming, faults); and the error summary (mean, sigma, P90).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace momav {
+
+struct FlightLogRow {
+  double t_s = 0;
+  std::uint8_t state = 0;  // ArmState
+  std::uint8_t allocator_status = 0;
+  std::uint8_t iterations = 0;
+  std::array<float, 3> position_m{}, setpoint_position_m{};
+  std::array<float, 4> orientation_wxyz{}, setpoint_orientation_wxyz{};
+  std::array<float, 3> force_world_N{}, torque_world_Nm{};
+  std::array<float, 6> throttle{}, arm_setpoint_rad{}, arm_angle_rad{};
+  float voltage_V = 0;
+  std::array<float, 6> current_A{}, rpm{};
+  float position_error_mm = 0, orientation_error_deg = 0;
+  float max_axis_vertical = 0;  // max_i |x_i . up|: 1 when an arm axis is vertical (singularity)
+  float compute_us = 0;         // time spent in this tick's computation
+};
+
+struct ErrorStats {
+  double mean = 0, sigma = 0, p90 = 0, max = 0;
+  long samples = 0;
+};
+ErrorStats error_stats(std::vector<double> values);
+
+struct SingularityPeaks {
+  int count = 0;            // instances where an arm axis came within ~11 deg of vertical
+  double mean_peak_mm = 0;  // mean of the peak position error around each instance
+};
+
+class FlightLog {
+ public:
+  static constexpr int kMaxEvents = 128;
+  static constexpr int kEventChars = 200;
+
+  void reserve(std::size_t rows) { rows_.reserve(rows); }
+  // Appends when capacity is left (never reallocates); returns false when full.
+  bool append(const FlightLogRow& r);
+  void event(double t_s, const char* text);  // stored (first kMaxEvents) and printed via the sink
+  const std::vector<FlightLogRow>& rows() const { return rows_; }
+  int events() const { return n_events_; }
+  const char* event_text(int k) const { return events_[k].data(); }
+  long dropped_rows() const { return dropped_; }
+
+  // Over the rows where the drone was armed.
+  ErrorStats position_error() const;
+  ErrorStats orientation_error() const;
+  SingularityPeaks singularity_peaks(double threshold = 0.98, double window_s = 0.5) const;
+  // CSV with a header line (docs/flight.md), written atomically.
+  void write_csv(const std::string& path) const;
+
+  using Sink = void (*)(const char* line, void* user);
+  void set_sink(Sink s, void* user) {
+    sink_ = s;
+    sink_user_ = user;
+  }
+
+ private:
+  std::vector<FlightLogRow> rows_;
+  std::array<std::array<char, kEventChars>, kMaxEvents> events_{};
+  int n_events_ = 0;
+  long dropped_ = 0;
+  Sink sink_ = nullptr;
+  void* sink_user_ = nullptr;
+};
+
+}  // namespace momav

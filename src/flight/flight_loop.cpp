@@ -1,0 +1,223 @@
+#include "flight/flight_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "io/interrupt.hpp"
+
+namespace momav {
+
+FlightLoop::FlightLoop(const Airframe& af, Allocator& alloc, PoseController& pid, hw::MomavLink& link,
+                       PoseSource& pose, const SetpointSource& sp, FlightLog& log, FlightLoopOptions o)
+    : af_(af), alloc_(alloc), pid_(pid), link_(link), pose_(pose), sp_(sp), log_(log), o_(o) {}
+
+void FlightLoop::latch(Fault f, double now, const char* detail) {
+  if (!arming_.latch(f)) return;
+  t_fault_ = now;
+  char line[FlightLog::kEventChars];
+  std::snprintf(line, sizeof line, "FAULT %s: %s; throttle 0 sent, fault latched", to_string(f), detail);
+  log_.event(now, line);
+  cut(now);
+}
+
+void FlightLoop::cut(double now) {
+  throttle_.fill(0.0);
+  const hw::LinkError e = link_.write_throttles(throttle_);
+  if (e.failed && arming_.fault() != Fault::I2cFailure) {
+    char d[120];
+    e.describe(d, sizeof d);
+    latch(Fault::I2cFailure, now, d);
+  }
+}
+
+void FlightLoop::check_link(const hw::LinkError& e, double now) {
+  if (!e.failed) return;
+  char d[120];
+  e.describe(d, sizeof d);
+  latch(Fault::I2cFailure, now, d);
+}
+
+bool FlightLoop::start(double now) {
+  last_tick_t_ = now;
+  const int missing = link_.probe_all();
+  if (missing >= 0) {
+    char d[120];
+    std::snprintf(d, sizeof d, "controller 0x%02x did not answer the start-up probe", missing);
+    latch(Fault::I2cFailure, now, d);
+    return false;
+  }
+  check_link(link_.read_state(hw_), now);
+  if (arming_.fault() != Fault::None) return false;
+  arm_sp_ = hw_.arm_position_rad;
+  have_arm_sp_ = true;
+  write_outputs(now);
+  log_.event(now, "controllers answered; disarmed, throttle 0, arm set-points held");
+  return arming_.fault() == Fault::None;
+}
+
+void FlightLoop::request_arm() { arm_requested_ = true; }
+
+void FlightLoop::request_disarm() {
+  arm_requested_ = false;
+  if (arming_.armed()) {
+    arming_.request_disarm();
+    log_.event(last_tick_t_, "disarmed on command");
+  }
+}
+
+void FlightLoop::write_outputs(double now) {
+  if (arming_.state() != ArmState::Armed) throttle_.fill(0.0);
+  check_link(link_.write_throttles(throttle_), now);
+  if (arming_.fault() == Fault::I2cFailure) return;
+  check_link(link_.write_arm_setpoints(arm_sp_), now);
+}
+
+void FlightLoop::shutdown() {
+  throttle_.fill(0.0);
+  link_.write_throttles(throttle_);
+}
+
+bool FlightLoop::tick(double now) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  double dt = now - last_tick_t_;
+  if (!(dt > 0) || dt > 10.0 / o_.rate_hz) dt = 1.0 / o_.rate_hz;
+  last_tick_t_ = now;
+  char d[160];
+
+  if (o_.poll_interrupt && io::interrupted()) {
+    std::snprintf(d, sizeof d, "signal %d received", io::interrupt_signal());
+    latch(Fault::Signal, now, d);
+  }
+
+  // Pose.
+  PoseSample s;
+  if (pose_.poll(s)) {
+    pose_sample_ = s;
+    have_pose_ = true;
+    last_pose_t_ = now;
+  }
+  const bool fresh = have_pose_ && now - last_pose_t_ <= o_.stale_pose_s + 1e-9;
+  if (arming_.armed() && !fresh) {
+    std::snprintf(d, sizeof d, "no pose update for %.0f ms (limit %.0f ms)", 1e3 * (now - last_pose_t_),
+                  1e3 * o_.stale_pose_s);
+    latch(Fault::StalePose, now, d);
+  }
+
+  // Arming.
+  if ((arm_requested_ || o_.auto_arm) && arming_.state() == ArmState::Disarmed && !done_) {
+    if (arming_.request_arm(fresh)) {
+      t_armed_ = now;
+      pid_.reset();
+      ArmVector a(af_.arm_count());
+      for (int i = 0; i < af_.arm_count(); ++i) a[i] = hw_.arm_position_rad[i];
+      alloc_.reset(a);
+      log_.event(now, "armed");
+    }
+  }
+
+  // Control.
+  Setpoint sp;
+  FlightLogRow row;
+  if (arming_.armed()) {
+    const double tt = now - t_armed_;
+    sp = sp_.at(tt);
+    PoseTarget target{sp.position_m, sp.orientation, sp.velocity_m_s, sp.angular_velocity_rad_s};
+    pid_.update(pose_sample_.position_m, pose_sample_.orientation, target, dt);
+    AllocatorInput in;
+    in.orientation = pose_sample_.orientation;
+    in.force_world_N = pid_.force_world();
+    in.torque_world_Nm = pid_.torque_world();
+    in.dt_s = dt;
+    const AllocatorOutput& out = alloc_.allocate(in);
+    row.allocator_status = std::uint8_t(out.status);
+    row.iterations = std::uint8_t(std::min(out.iterations, 255));
+    if (out.fault) {
+      std::snprintf(d, sizeof d, "allocator %s failed %d times in a row (max_fail)", alloc_.name(),
+                    out.consecutive_failures);
+      latch(Fault::AllocatorFault, now, d);
+    } else {
+      for (int i = 0; i < hw::kMomavArms; ++i) {
+        throttle_[i] = out.throttle[i];
+        arm_sp_[i] = out.arm_angle_rad[i];
+      }
+    }
+    if (tt >= sp_.duration_s()) {
+      arming_.request_disarm();
+      done_ = true;
+      log_.event(now, "trajectory complete; disarmed");
+    }
+  }
+
+  // Hardware: outputs, then telemetry.
+  write_outputs(now);
+  if (arming_.fault() != Fault::I2cFailure) check_link(link_.read_state(hw_), now);
+
+  // Battery and watchdog.
+  if (arming_.fault() != Fault::I2cFailure) {
+    if (hw_.motor.voltage_V < o_.min_battery_V) {
+      if (low_battery_since_ < 0) low_battery_since_ = now;
+      if (now - low_battery_since_ >= o_.low_battery_hold_s - 1e-9) {
+        std::snprintf(d, sizeof d, "battery %.2f V below %.2f V", hw_.motor.voltage_V, o_.min_battery_V);
+        latch(Fault::LowBattery, now, d);
+      }
+    } else {
+      low_battery_since_ = -1;
+    }
+    const bool wd = hw_.any_watchdog();
+    if (wd && !watchdog_prev_) {
+      raise_t_[raise_head_] = now;
+      raise_head_ = (raise_head_ + 1) % kMaxRaises;
+      int recent = 0;
+      for (double t : raise_t_)
+        if (t > 0 && now - t <= o_.watchdog_window_s) ++recent;
+      std::snprintf(d, sizeof d, "watchdog flag raised (%s%s%s%s), %d time(s) in %.1f s",
+                    hw_.motor.watchdog ? "0x09 " : "", hw_.arm_watchdog[0] ? "arm0 " : "",
+                    hw_.arm_watchdog[1] ? "arm1 " : "", hw_.arm_watchdog[2] ? "arm2 " : "", recent,
+                    o_.watchdog_window_s);
+      if (recent >= o_.watchdog_max_raises)
+        latch(Fault::Watchdog, now, d);
+      else
+        log_.event(now, d);
+    }
+    watchdog_prev_ = wd;
+  }
+
+  // Log row.
+  row.t_s = now;
+  row.state = std::uint8_t(arming_.state());
+  const Eigen::Vector3d& p = pose_sample_.position_m;
+  const Eigen::Quaterniond& q = pose_sample_.orientation;
+  for (int k = 0; k < 3; ++k) {
+    row.position_m[k] = float(p[k]);
+    row.setpoint_position_m[k] = float(sp.position_m[k]);
+    row.force_world_N[k] = float(pid_.force_world()[k]);
+    row.torque_world_Nm[k] = float(pid_.torque_world()[k]);
+  }
+  row.orientation_wxyz = {float(q.w()), float(q.x()), float(q.y()), float(q.z())};
+  row.setpoint_orientation_wxyz = {float(sp.orientation.w()), float(sp.orientation.x()), float(sp.orientation.y()),
+                                   float(sp.orientation.z())};
+  float vert = 0;
+  for (int i = 0; i < hw::kMomavArms; ++i) {
+    row.throttle[i] = float(hw::safe_throttle(throttle_[i]));
+    row.arm_setpoint_rad[i] = float(arm_sp_[i]);
+    row.arm_angle_rad[i] = float(hw_.arm_position_rad[i]);
+    row.current_A[i] = float(hw_.motor.current_A[i]);
+    row.rpm[i] = float(hw_.motor.rpm[i]);
+    if (af_.arms[i].kind == ArmKind::Rotating)
+      vert = std::max(vert, float(std::abs((q * af_.arms[i].rotation_axis).z())));
+  }
+  row.max_axis_vertical = vert;
+  row.voltage_V = float(hw_.motor.voltage_V);
+  row.position_error_mm = float(1e3 * (sp.position_m - p).norm());
+  row.orientation_error_deg = float(rotation_vector(sp.orientation * q.conjugate()).norm() * 180.0 / M_PI);
+  row.compute_us =
+      float(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall0).count());
+  log_.append(row);
+
+  if (done_) return false;
+  if (arming_.fault() != Fault::None && now - t_fault_ >= fault_linger_s - 1e-9) return false;
+  return true;
+}
+
+}  // namespace momav

@@ -1,0 +1,92 @@
+#pragma once
+// One control tick of the flight software, at a fixed rate: pose -> pose PID
+// -> allocator -> hardware (throttles and arm set-points out, telemetry in),
+// with the arming state machine and the failsafes. Time is passed in (the
+// simulator's clock or the steady clock), so the same code flies the model
+// and the drone. tick() does not allocate.
+//
+// Failsafes (each latches a Fault, sends throttle 0 at once and on every
+// later tick, and prints one log line):
+//   I2C write/read failure or short transfer; stale pose (no update for
+//   stale_pose_s while armed); allocator fault (max_fail); a controller's
+//   watchdog flag raised watchdog_max_raises times within watchdog_window_s;
+//   battery below min_battery_V for low_battery_hold_s; SIGINT/SIGTERM.
+#include "core/airframe.hpp"
+#include "flight/allocator.hpp"
+#include "flight/arming_state.hpp"
+#include "flight/flight_log.hpp"
+#include "flight/pose_controller.hpp"
+#include "flight/pose_source.hpp"
+#include "flight/setpoint_source.hpp"
+#include "hardware/momav_link.hpp"
+
+namespace momav {
+
+struct FlightLoopOptions {
+  double rate_hz = 250.0;
+  double stale_pose_s = 0.100;
+  double min_battery_V = 21.0;
+  double low_battery_hold_s = 0.2;
+  int watchdog_max_raises = 3;
+  double watchdog_window_s = 2.0;
+  bool auto_arm = false;         // arm as soon as allowed (simulation, tests)
+  bool poll_interrupt = true;    // treat io::interrupted() as a fault (SIGINT/SIGTERM)
+};
+
+class FlightLoop {
+ public:
+  FlightLoop(const Airframe& airframe, Allocator& allocator, PoseController& controller, hw::MomavLink& link,
+             PoseSource& pose, const SetpointSource& setpoints, FlightLog& log, FlightLoopOptions options = {});
+
+  // Before the first tick: probe the controllers and read their state (arm
+  // set-points are held at the measured angles). Returns false (fault
+  // latched, logged) when a controller does not answer or a read fails.
+  bool start(double now_s);
+  // One tick. Returns false once the flight is over: trajectory complete
+  // (disarmed), or a fault latched fault_linger_s ago.
+  bool tick(double now_s);
+  // Sends throttle 0 (on exit; also after a signal).
+  void shutdown();
+
+  void request_arm();
+  void request_disarm();
+  const ArmingStateMachine& arming() const { return arming_; }
+  Fault fault() const { return arming_.fault(); }
+  const hw::HardwareState& hardware_state() const { return hw_; }
+  const hw::ArmArray& commanded_throttle() const { return throttle_; }
+  double armed_time_s() const { return t_armed_; }
+
+  double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
+
+ private:
+  void latch(Fault f, double now, const char* detail);
+  void check_link(const hw::LinkError& e, double now);
+  void write_outputs(double now);
+  void cut(double now);
+
+  const Airframe& af_;
+  Allocator& alloc_;
+  PoseController& pid_;
+  hw::MomavLink& link_;
+  PoseSource& pose_;
+  const SetpointSource& sp_;
+  FlightLog& log_;
+  FlightLoopOptions o_;
+  ArmingStateMachine arming_;
+  bool arm_requested_ = false;
+
+  PoseSample pose_sample_;
+  bool have_pose_ = false;
+  double last_pose_t_ = -1e9, last_tick_t_ = -1e9, t_armed_ = 0, t_fault_ = 0;
+  double low_battery_since_ = -1;
+  bool watchdog_prev_ = false;
+  static constexpr int kMaxRaises = 16;
+  double raise_t_[kMaxRaises] = {};
+  int raise_head_ = 0;
+  hw::HardwareState hw_;
+  hw::ArmArray throttle_{}, arm_sp_{};
+  bool have_arm_sp_ = false;
+  bool done_ = false;
+};
+
+}  // namespace momav

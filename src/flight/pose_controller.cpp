@@ -1,0 +1,91 @@
+#include "flight/pose_controller.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "io/errors.hpp"
+
+namespace momav {
+
+Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q_in) {
+  Eigen::Quaterniond q = q_in;
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  const Eigen::Vector3d v = q.vec();
+  const double s = v.norm();
+  if (s < 1e-12) return 2.0 * v;
+  const double angle = 2.0 * std::atan2(s, q.w());
+  return v * (angle / s);
+}
+
+PoseControllerGains load_pose_controller_gains(const std::string& path) {
+  PoseControllerGains g;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("cannot read: ") + e.what());
+  }
+  const YAML::Node pc = root["pose_controller"];
+  if (!pc) return g;
+  auto read = [&](const YAML::Node& n, const std::string& field, double& into) {
+    if (!n) return;
+    try {
+      into = n.as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(path, field, "not a number");
+    }
+    if (!std::isfinite(into) || into < 0) throw InputError(path, field, "must be a finite number >= 0");
+  };
+  read(pc["orientation"]["P"], "pose_controller.orientation.P", g.orientation.P);
+  read(pc["orientation"]["I"], "pose_controller.orientation.I", g.orientation.I);
+  read(pc["orientation"]["D"], "pose_controller.orientation.D", g.orientation.D);
+  read(pc["orientation"]["integral_limit_Nm"], "pose_controller.orientation.integral_limit_Nm",
+       g.orientation.integral_limit);
+  read(pc["position"]["P"], "pose_controller.position.P", g.position.P);
+  read(pc["position"]["I"], "pose_controller.position.I", g.position.I);
+  read(pc["position"]["D"], "pose_controller.position.D", g.position.D);
+  read(pc["position"]["integral_limit_N"], "pose_controller.position.integral_limit_N", g.position.integral_limit);
+  return g;
+}
+
+PoseController::PoseController(const PoseControllerGains& g, double m, double grav) : g_(g), m_(m), grav_(grav) {
+  reset();
+}
+
+void PoseController::reset() {
+  have_prev_ = false;
+  v_.setZero();
+  w_.setZero();
+  int_p_.setZero();
+  int_R_.setZero();
+  F_ = Eigen::Vector3d(0, 0, m_ * grav_);
+  M_.setZero();
+}
+
+void PoseController::update(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const PoseTarget& t, double dt) {
+  if (!(dt > 0) || !std::isfinite(dt)) dt = 1e-3;
+  if (have_prev_) {
+    const double alpha = 1.0 - std::exp(-2.0 * M_PI * g_.derivative_cutoff_hz * dt);
+    v_ += alpha * ((p - p_prev_) / dt - v_);
+    w_ += alpha * (rotation_vector(q * q_prev_.conjugate()) / dt - w_);
+  }
+  p_prev_ = p;
+  q_prev_ = q;
+  have_prev_ = true;
+
+  const Eigen::Vector3d ep = t.position_m - p;
+  const Eigen::Vector3d eR = rotation_vector(t.orientation * q.conjugate());
+  // Integrals, each axis' contribution clamped to the integral limit.
+  const double lp = g_.position.I > 0 ? g_.position.integral_limit / g_.position.I : 0;
+  const double lR = g_.orientation.I > 0 ? g_.orientation.integral_limit / g_.orientation.I : 0;
+  int_p_ = (int_p_ + ep * dt).cwiseMax(-lp).cwiseMin(lp);
+  int_R_ = (int_R_ + eR * dt).cwiseMax(-lR).cwiseMin(lR);
+
+  F_ = Eigen::Vector3d(0, 0, m_ * grav_) + g_.position.P * ep + g_.position.I * int_p_ +
+       g_.position.D * (t.velocity_m_s - v_);
+  M_ = g_.orientation.P * eR + g_.orientation.I * int_R_ + g_.orientation.D * (t.angular_velocity_rad_s - w_);
+}
+
+}  // namespace momav

@@ -1,0 +1,78 @@
+#include "flight/sim_flight.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "flight/pinv_allocator.hpp"
+#include "io/data_paths.hpp"
+#include "io/errors.hpp"
+
+namespace momav {
+
+bool SimPoseSource::poll(PoseSample& out) {
+  if (frozen) return false;
+  out.position_m = plant_.state().position_m;
+  out.orientation = plant_.state().orientation;
+  out.sequence = ++seq_;
+  return true;
+}
+
+SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o), sp_(sp) {
+  const std::string af_path = io::resolve_data_file(o.airframe, "geometries", ".yaml");
+  airframe_ = load_airframe(af_path);
+  hw_ = hw::load_hardware_config(io::resolve_data_file(o.hardware, "configs/hardware", ".yaml"));
+  if (!airframe_.mass_kg) throw InputError(af_path, "mass_kg", "missing (needed to fly)");
+  const AllocatorSettings settings = load_allocator_settings(af_path);
+  const PoseControllerGains gains = load_pose_controller_gains(af_path);
+
+  // Start hovering at the first set-point, arms at the pseudoinverse hover angles.
+  sim::PlantOptions po = o.plant;
+  const Setpoint s0 = sp.at(0.0);
+  po.initial.position_m = s0.position_m;
+  po.initial.orientation = s0.orientation;
+  {
+    PinvAllocator pinv(airframe_, settings);
+    AllocatorInput in;
+    in.orientation = s0.orientation;
+    in.force_world_N = Eigen::Vector3d(0, 0, *airframe_.mass_kg * airframe_.gravity_m_s2);
+    const AllocatorOutput& out = pinv.allocate(in);
+    for (int i = 0; i < hw::kMomavArms && i < airframe_.arm_count(); ++i) po.initial_arm_angle_rad[i] = out.arm_angle_rad[i];
+  }
+  plant_ = std::make_unique<sim::MomavPlant>(airframe_, hw_, po);
+  link_ = std::make_unique<hw::MomavLink>(plant_->bus(), hw_);
+  alloc_ = make_allocator(o.allocator, airframe_, settings);
+  pid_ = std::make_unique<PoseController>(gains, *airframe_.mass_kg, airframe_.gravity_m_s2);
+  pose_ = std::make_unique<SimPoseSource>(*plant_);
+  FlightLoopOptions lo = o.loop;
+  lo.auto_arm = true;
+  loop_ = std::make_unique<FlightLoop>(airframe_, *alloc_, *pid_, *link_, *pose_, sp_, log_, lo);
+  const double limit = o.max_duration_s > 0 ? o.max_duration_s : sp.duration_s() + 1.0;
+  log_.reserve(std::size_t(limit * lo.rate_hz) + 16);
+}
+
+SimFlight::~SimFlight() = default;
+
+void SimFlight::run(const std::function<void(double)>& on_tick) {
+  const double dt = 1.0 / o_.loop.rate_hz;
+  const double limit = o_.max_duration_s > 0 ? o_.max_duration_s : sp_.duration_s() + 1.0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (!loop_->start(plant_->time_s())) {
+    loop_->shutdown();
+    return;
+  }
+  while (plant_->time_s() < limit) {
+    const double t = plant_->time_s();
+    if (on_tick) on_tick(t);
+    ++ticks_;
+    const bool go = loop_->tick(t);
+    if (!go || loop_->fault() == Fault::Signal) break;
+    plant_->advance(dt);
+    if (!o_.fast)
+      std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(plant_->time_s())));
+  }
+  loop_->shutdown();
+}
+
+}  // namespace momav

@@ -1,0 +1,71 @@
+#pragma once
+// A whole flight in simulation: the flight loop driving the simulated bus of
+// a MomavPlant, the pose taken from the model. `fast` runs it as fast as the
+// machine can (same fixed step); otherwise ticks are paced to real time.
+// Tests reach in between ticks (on_tick) to inject faults.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "flight/flight_loop.hpp"
+#include "hardware/hardware_config.hpp"
+#include "sim/momav_plant.hpp"
+
+namespace momav {
+
+// The model's pose as a pose source; can be frozen (stops delivering) to test the stale-pose failsafe.
+class SimPoseSource final : public PoseSource {
+ public:
+  explicit SimPoseSource(const sim::MomavPlant& plant) : plant_(plant) {}
+  bool poll(PoseSample& out) override;
+  const char* name() const override { return "sim"; }
+  bool frozen = false;
+
+ private:
+  const sim::MomavPlant& plant_;
+  std::uint64_t seq_ = 0;
+};
+
+struct SimFlightOptions {
+  std::string airframe = "momav";                   // geometries/ name or path
+  std::string hardware = "configs/hardware/momav.yaml";
+  AllocatorKind allocator = AllocatorKind::Sqp;
+  FlightLoopOptions loop;
+  sim::PlantOptions plant;
+  bool fast = true;
+  double max_duration_s = 0;  // 0: the trajectory's duration + 1 s
+};
+
+class SimFlight {
+ public:
+  // `setpoints` must outlive the SimFlight.
+  SimFlight(const SimFlightOptions& options, const SetpointSource& setpoints);
+  ~SimFlight();
+  // Runs until the loop ends (trajectory complete, fault, signal) or the
+  // time limit; on_tick(t) is called before every tick.
+  void run(const std::function<void(double t_s)>& on_tick = {});
+
+  sim::MomavPlant& plant() { return *plant_; }
+  SimPoseSource& pose_source() { return *pose_; }
+  FlightLoop& loop() { return *loop_; }
+  FlightLog& log() { return log_; }
+  const Airframe& airframe() const { return airframe_; }
+  Allocator& allocator() { return *alloc_; }
+  long ticks() const { return ticks_; }
+
+ private:
+  SimFlightOptions o_;
+  Airframe airframe_;
+  hw::HardwareConfig hw_;
+  const SetpointSource& sp_;
+  std::unique_ptr<sim::MomavPlant> plant_;
+  std::unique_ptr<hw::MomavLink> link_;
+  std::unique_ptr<Allocator> alloc_;
+  std::unique_ptr<PoseController> pid_;
+  std::unique_ptr<SimPoseSource> pose_;
+  FlightLog log_;
+  std::unique_ptr<FlightLoop> loop_;
+  long ticks_ = 0;
+};
+
+}  // namespace momav
