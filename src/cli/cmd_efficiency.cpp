@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "analysis/efficiency.hpp"
+#include "analysis/efficiency_csv.hpp"
 #include "analysis/efficiency_report.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
@@ -12,6 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
+#include "render/map_figures.hpp"
 
 namespace momav::cli {
 namespace {
@@ -27,6 +29,7 @@ struct Args {
   bool drag = false;
   bool json = false;
   bool no_csv = false;
+  bool plot = false;  // --plot: heat maps of what was computed, into --out
   int threads = 0;
 };
 
@@ -58,6 +61,7 @@ void run(const Args& a) {
 
   std::vector<EfficiencySummary> summaries;
   std::vector<std::string> csv_paths;
+  std::vector<std::vector<std::string>> plot_paths;
   std::vector<OrientationGrid> grids;
   for (const auto& f : frames) {
     const EfficiencyMap map = compute_efficiency(f, grid, opt);
@@ -67,6 +71,13 @@ void run(const Args& a) {
       write_efficiency_csv(map, path);
     }
     summaries.push_back(summarize(map));
+    plot_paths.emplace_back();
+    if (a.plot) {
+      render::PlotRequest req;
+      req.out_dir = a.out;
+      const std::string stem = std::filesystem::path(efficiency_csv_name(f.name, opt)).stem().string();
+      plot_paths.back() = render::write_map_figures(orientation_map_from(map), stem, req);
+    }
     csv_paths.push_back(path);
   }
   if (a.json) {
@@ -75,12 +86,14 @@ void run(const Args& a) {
       nlohmann::json j = summary_json(summaries[k], grid, opt);
       j["file"] = frames[k].source_file;
       if (!csv_paths[k].empty()) j["csv"] = csv_paths[k];
+      if (a.plot) j["plots"] = plot_paths[k];
       arr.push_back(j);
     }
     print_json(arr);
   } else {
     std::cout << summary_table(summaries, grid);
     if (!a.no_csv) std::cout << "maps written to " << a.out << "/\n";
+    if (a.plot) std::cout << "heat maps (efficiency_<name>_X1.png, _X2.png) written to " << a.out << "/\n";
   }
 }
 
@@ -98,6 +111,7 @@ void setup(CLI::App& parent) {
   c->add_flag("--drag", args->drag, "include propeller drag torque (needs the file's motor constants)");
   c->add_flag("--json", args->json, "print the summary as JSON on stdout");
   c->add_flag("--no-csv", args->no_csv, "do not write the CSV maps");
+  c->add_flag("--plot", args->plot, "also draw X1/X2 heat maps (PNG, as `momav plot`) into --out");
   c->add_option("--threads", args->threads, "worker threads (0 = all cores)");
   c->callback([args] { run(*args); });
 }

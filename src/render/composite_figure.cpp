@@ -1,0 +1,80 @@
+#include "render/composite_figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace momav::render {
+
+CompositeLayout composite_layout(int columns, int rows, bool icons) {
+  CompositeLayout L;
+  if (!icons) L.icon_gap = -L.panel;  // metric rows start at `top`
+  L.width = L.left + columns * (L.panel + L.gap) - L.gap + L.bar_area;
+  L.height = L.panel_y(rows - 1) + L.panel + 56;
+  return L;
+}
+
+void draw_composite(FigureCanvas& canvas, const std::vector<CompositeColumn>& columns,
+                    const std::vector<std::string>& metrics, const std::vector<ColorScale>& scales,
+                    const std::string& title) {
+  bool icons = false;
+  for (const auto& c : columns) icons = icons || c.icon.has_value();
+  const int n = int(columns.size()), rows = int(metrics.size());
+  const CompositeLayout L = composite_layout(n, rows, icons);
+  cairo_t* cr = canvas.cr();
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  set_font(cr, 20, true);
+  draw_text(cr, title, L.width / 2.0, 24, Align::Center);
+  bool any_infeasible = false, any_failed = false;
+  for (int c = 0; c < n; ++c) {
+    const CompositeColumn& col = columns[c];
+    const double x = L.panel_x(c);
+    // Heading: panel letter and name.
+    const std::string letter(1, char('A' + c % 26));
+    set_font(cr, 17, true);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    draw_text(cr, letter, x, 58);
+    const double lw = text_width(cr, letter + "  ");
+    set_font(cr, 16);
+    draw_text(cr, col.label, x + lw, 58);
+    if (col.icon) {
+      cairo_surface_t* s = surface_from_image(*col.icon);
+      const double k = double(L.panel) / std::max(col.icon->width, col.icon->height);
+      cairo_save(cr);
+      cairo_translate(cr, x + (L.panel - k * col.icon->width) / 2, L.panel_y(-1) + (L.panel - k * col.icon->height) / 2);
+      cairo_scale(cr, k, k);
+      cairo_set_source_surface(cr, s, 0, 0);
+      cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
+      cairo_paint(cr);
+      cairo_restore(cr);
+      cairo_surface_destroy(s);
+    }
+    for (int r = 0; r < rows; ++r) {
+      const MapSampler sampler(*col.map, metrics[r]);
+      PanelOptions opt;
+      opt.metric = metrics[r];
+      opt.scale = scales[r];
+      opt.font = 13;
+      opt.tick_labels_y = c == 0;
+      opt.axis_label_y = c == 0;
+      opt.axis_label_x = r == rows - 1;
+      draw_heatmap_panel(cr, *col.map, sampler, opt, x, L.panel_y(r), L.panel);
+      const MapStats st = map_stats(*col.map, metrics[r]);
+      any_infeasible = any_infeasible || st.infeasible > 0;
+      any_failed = any_failed || st.failed > 0;
+    }
+  }
+  const double bx = L.panel_x(n) - L.gap + 26;
+  for (int r = 0; r < rows; ++r) {
+    if (metrics[r].empty()) continue;
+    const double h = L.panel * 0.78;
+    const double y = L.panel_y(r) + (L.panel - h) / 2 + 8;
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    draw_colorbar(cr, scales[r], metric_label(metrics[r]), bx, y, 18, h, 14);
+  }
+  bool any_status_only = false;
+  for (const auto& m : metrics) any_status_only = any_status_only || m.empty();
+  if (any_infeasible || any_failed || any_status_only)
+    draw_status_legend(cr, any_infeasible, any_failed, any_status_only, bx - 10, L.panel_y(rows - 1) + L.panel + 16, 13);
+}
+
+}  // namespace momav::render
