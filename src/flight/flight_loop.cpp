@@ -105,9 +105,10 @@ bool FlightLoop::tick(double now) {
   }
 
   // Arming.
-  if ((arm_requested_ || o_.auto_arm) && arming_.state() == ArmState::Disarmed && !done_) {
+  if ((arm_requested_ || (o_.auto_arm && !ever_armed_)) && arming_.state() == ArmState::Disarmed && !done_) {
     if (arming_.request_arm(fresh)) {
       t_armed_ = now;
+      ever_armed_ = true;
       pid_.reset();
       ArmVector a(af_.arm_count());
       for (int i = 0; i < af_.arm_count(); ++i) a[i] = hw_.arm_position_rad[i];

@@ -29,7 +29,7 @@ struct FlightLoopOptions {
   double low_battery_hold_s = 0.2;
   int watchdog_max_raises = 3;
   double watchdog_window_s = 2.0;
-  bool auto_arm = false;         // arm as soon as allowed (simulation, tests)
+  bool auto_arm = false;         // arm once, as soon as allowed (simulation, tests)
   bool poll_interrupt = true;    // treat io::interrupted() as a fault (SIGINT/SIGTERM)
 };
 
@@ -74,6 +74,7 @@ class FlightLoop {
   FlightLoopOptions o_;
   ArmingStateMachine arming_;
   bool arm_requested_ = false;
+  bool ever_armed_ = false;
 
   PoseSample pose_sample_;
   bool have_pose_ = false;
