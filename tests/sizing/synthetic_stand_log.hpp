@@ -23,8 +23,6 @@ struct SyntheticStand {
   double step_s = 34.0, gap_s = 1.2, rate_hz = 97.0;
   double vibration_N = 5.0, vibration_hz = 23.0, noise_N = 1.0;
   unsigned seed = 7;
-  // Per-step extra vibration amplitude (N), same order as throttles (empty = none).
-  std::vector<double> extra_vibration_N;
 
   std::string csv() const {
     std::mt19937 rng(seed);
@@ -38,11 +36,10 @@ struct SyntheticStand {
     for (std::size_t s = 0; s < throttles.size(); ++s) {
       const double u = throttles[s], T = thrust_of_throttle(u), I = current_of_thrust(T);
       const double V = voltage_V - volt_drop_per_A * I, rpm = rpm_per_sqrt_N * std::sqrt(T);
-      const double extra = s < extra_vibration_N.size() ? extra_vibration_N[s] : 0.0;
       const double t0 = t;
       while (t < t0 + step_s) {
         const double phase = 2 * M_PI * 2 * (t - t0) / 32.0;  // 2 revolutions in 32 s
-        const double vib = (vibration_N + extra) * std::sin(2 * M_PI * vibration_hz * t);
+        const double vib = vibration_N * std::sin(2 * M_PI * vibration_hz * t);
         const double fy = T * std::cos(phase) + vib + noise_N * noise(rng);
         const double fz = T * std::sin(phase) - 0.7 * vib + noise_N * noise(rng);
         o.precision(3);
