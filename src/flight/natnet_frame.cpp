@@ -181,6 +181,7 @@ const char* parse_frame(const std::uint8_t* data, int len, Version v, Frame& out
   out.received_ticks = p.get<std::uint64_t>();
   out.transmit_ticks = p.get<std::uint64_t>();
   p.get<std::int16_t>();  // frame params
+  p.get<std::int32_t>();  // end-of-data tag
   if (!p.ok()) return "truncated after the rigid bodies";
   return nullptr;
 }
