@@ -5,7 +5,7 @@ export DEBIAN_FRONTEND=noninteractive
 PACKAGES=(
   build-essential cmake pkg-config ccache
   libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libcgal-dev libosmesa6-dev libglu1-mesa-dev
-  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libcairo2-dev libpng-dev
+  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libcairo2-dev libpng-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()

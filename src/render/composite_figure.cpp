@@ -37,12 +37,27 @@ void draw_composite(FigureCanvas& canvas, const std::vector<CompositeColumn>& co
     set_font(cr, 16);
     draw_text(cr, col.label, x + lw, 58);
     if (col.icon) {
-      cairo_surface_t* s = surface_from_image(*col.icon);
-      const double k = double(L.panel) / std::max(col.icon->width, col.icon->height);
+      // Crop the render to what was drawn (plus a margin) and fit that into the cell.
+      const RgbaImage& im = *col.icon;
+      int x0 = im.width, y0 = im.height, x1 = -1, y1 = -1;
+      for (int yy = 0; yy < im.height; ++yy)
+        for (int xx = 0; xx < im.width; ++xx) {
+          const std::uint8_t* p = im.at(xx, yy);
+          if (p[3] > 0 && (p[0] < 250 || p[1] < 250 || p[2] < 250)) {
+            x0 = std::min(x0, xx), x1 = std::max(x1, xx);
+            y0 = std::min(y0, yy), y1 = std::max(y1, yy);
+          }
+        }
+      if (x1 < x0) x0 = 0, y0 = 0, x1 = im.width - 1, y1 = im.height - 1;
+      const double bw = x1 - x0 + 1, bh = y1 - y0 + 1;
+      const double k = 0.94 * L.panel / std::max(bw, bh);
+      cairo_surface_t* s = surface_from_image(im);
       cairo_save(cr);
-      cairo_translate(cr, x + (L.panel - k * col.icon->width) / 2, L.panel_y(-1) + (L.panel - k * col.icon->height) / 2);
+      cairo_rectangle(cr, x, L.panel_y(-1), L.panel, L.panel);
+      cairo_clip(cr);
+      cairo_translate(cr, x + (L.panel - k * bw) / 2, L.panel_y(-1) + (L.panel - k * bh) / 2);
       cairo_scale(cr, k, k);
-      cairo_set_source_surface(cr, s, 0, 0);
+      cairo_set_source_surface(cr, s, -x0, -y0);
       cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
       cairo_paint(cr);
       cairo_restore(cr);
