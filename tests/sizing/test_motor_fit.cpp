@@ -51,6 +51,22 @@ TEST(MotorFit, MeasuredVoltageIsTheDefaultReference) {
   EXPECT_EQ(m.name(), "syn16");
 }
 
+// Two runs of the same motor: steps at equal throttles are averaged into one table point.
+TEST(MotorFit, SeveralRunsAreAveraged) {
+  const std::string dir = test::temp_dir("motor_fit_runs");
+  test::SyntheticStand a, b;
+  b.seed = 99;
+  b.current_of_thrust = [](double T) { return 0.14 * std::pow(T, 1.6); };
+  MotorFitOptions opt;
+  opt.voltage_V = 23.1;
+  const auto steps = stand_steps({write_log(dir, "a.csv", a.csv()), write_log(dir, "b.csv", b.csv())}, opt);
+  ASSERT_EQ(steps.size(), 26u);
+  const MotorModel m = fit_motor_model(steps, opt);
+  ASSERT_EQ(m.table_throttle().size(), 13u);
+  const double T = a.thrust_of_throttle(0.5);
+  EXPECT_NEAR(m.current(m.thrust(0.5)), 0.13 * std::pow(T, 1.6), 0.015 * 0.13 * std::pow(T, 1.6));
+}
+
 TEST(MotorFit, TooFewReliableStepsIsAnError) {
   const std::string dir = test::temp_dir("motor_fit_few");
   test::SyntheticStand s;

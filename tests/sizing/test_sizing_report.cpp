@@ -33,6 +33,14 @@ TEST(SizeCommand, PaperDroneJson) {
   EXPECT_EQ(j["slipring_current_kind"], "phase");
 }
 
+TEST(SizeCommand, TextReport) {
+  const auto r = test::run_momav("-q " + kPaper + "--mass 2.4 --slipring before-esc");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("hover thrust per motor   4.80 .. 5.88 N"));
+  EXPECT_THAT(r.out, HasSubstr("-> OK"));
+  EXPECT_THAT(r.out, HasSubstr("DC current"));
+}
+
 TEST(SizeCommand, UnliftableMassExitsThree) {
   const auto r = test::run_momav(kPaper + "--mass 12 --json");
   EXPECT_EQ(r.status, 3);
