@@ -1,0 +1,64 @@
+// momav fly / momav bench fly as a user runs them.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "test_support.hpp"
+
+using momav::test::run_momav;
+
+TEST(CmdFly, SimulatedFlightPrintsTheJsonContract) {
+  const std::string dir = momav::test::temp_dir("cmdfly");
+  const auto r = run_momav("fly --sim --fast --trajectory position-sweep --rest 0.5 --json --log " + dir + "/log.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"position_error_mm", "orientation_error_deg"})
+    for (const char* f : {"mean", "sigma", "p90"}) EXPECT_TRUE(j[k][f].is_number()) << k << "." << f;
+  EXPECT_TRUE(j["faults"].is_array());
+  EXPECT_TRUE(j["faults"].empty());
+  EXPECT_LE(j["position_error_mm"]["mean"].get<double>(), 6.6);
+  std::ifstream csv(dir + "/log.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t_s,state", 0), 0u);
+}
+
+TEST(CmdFly, BadInputIsExitTwoWithOneClearLine) {
+  auto r = run_momav("fly --bus /dev/null --no-log");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/dev/null"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not an I2C adapter"), std::string::npos) << r.err;
+  r = run_momav("fly --sim --fast --trajectory loop-the-loop --no-log");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--trajectory"), std::string::npos);
+  r = run_momav("fly --sim --fast --rate -5 --no-log");
+  EXPECT_EQ(r.status, 2);
+  r = run_momav("fly --no-log");
+  EXPECT_EQ(r.status, 2);
+  r = run_momav("fly --sim --fast --allocator magic --no-log");
+  EXPECT_EQ(r.status, 2);
+  const std::string dir = momav::test::temp_dir("cmdfly_bad");
+  r = run_momav("fly --sim --fast --hardware " + dir + "/missing.yaml --log " + dir + "/log.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/log.csv"));
+}
+
+TEST(CmdFly, FlightEndingOnAFailsafeIsExitThree) {
+  // 30 V below the battery limit: the low-battery failsafe ends the flight.
+  const auto r = run_momav("fly --sim --fast --trajectory hold --rest 1 --min-battery 30 --json --no-log");
+  EXPECT_EQ(r.status, 3) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["faults"].size(), 1u);
+  EXPECT_EQ(j["faults"][0]["fault"], "low_battery");
+  EXPECT_NE(r.err.find("FAULT low_battery"), std::string::npos);
+}
+
+TEST(CmdBenchFly, ReportsComputeTimePerTick) {
+  const auto r = run_momav("bench fly --trajectory position-sweep --json");
+  ASSERT_TRUE(r.status == 0 || r.status == 3) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* f : {"p50", "p99", "max"}) EXPECT_GT(j["compute_us"][f].get<double>(), 0.0);
+  EXPECT_LE(j["compute_us"]["p50"].get<double>(), j["compute_us"]["p99"].get<double>());
+}
