@@ -41,7 +41,7 @@ void run(const Args& a) {
   in.other_power_W = a.other_power;
   if (!a.battery.empty())
     in.battery = sizing::load_battery(io::resolve_data_file(a.battery, "configs/batteries", ".yaml"));
-  if (a.sphere < 0) throw InputError("", "--sphere", "must be >= 0");
+  if (a.sphere < 0 || a.sphere > 1000000) throw InputError("", "--sphere", "must be in 0..1000000");
   sizing::EnvelopeOptions eo;
   eo.sphere_points = a.sphere;
   const sizing::HoverEnvelope env = sizing::hover_envelope(af, eo);

@@ -84,14 +84,16 @@ void flag_unreliable_steps(std::vector<StepAverage>& steps, const ReliabilityOpt
                              100 * (k_of(*v[at]) / worst_k - 1), v[at]->thrust_N,
                              worst_k * v[at]->rpm * v[at]->rpm));
   }
-  // 4. monotonic thrust.
-  double last = -1;
+  // 4. monotonic thrust, 5. monotonic current.
+  double last = -1, last_I = -1;
   for (auto* s : v) {
     if (!s->reliable) continue;
     if (s->thrust_N <= last)
       flag(*s, fmt::format("thrust {:.2f} N not above {:.2f} N of a lower throttle", s->thrust_N, last));
+    else if (s->current_A <= last_I)
+      flag(*s, fmt::format("current {:.2f} A not above {:.2f} A of a lower throttle", s->current_A, last_I));
     else
-      last = s->thrust_N;
+      last = s->thrust_N, last_I = s->current_A;
   }
 }
 

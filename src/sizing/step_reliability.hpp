@@ -11,7 +11,8 @@
 //     force sensor) deviates more than `k_tolerance` from the value
 //     interpolated from the nearest reliable neighbours (nearest one at the
 //     ends). Worst offender first, repeated until none is left.
-//  4. thrust not increasing with throttle against the previous reliable step.
+//  4. thrust not increasing with throttle against the previous reliable step;
+//  5. ESC current not increasing likewise.
 // Each flagged step gets reliable = false and a one-line reason.
 #include <vector>
 

@@ -18,6 +18,7 @@ std::vector<StepAverage> clean_steps() {
     s.min_rpm = s.rpm * 0.98;
     s.thrust_N = (8.5e-8 - 1.0e-9 * i) * s.rpm * s.rpm;
     s.thrust_ripple_N = 0.25 + 0.01 * i;
+    s.current_A = 0.5 + 2.0 * i;
     v.push_back(s);
   }
   return v;
@@ -56,6 +57,14 @@ TEST(StepReliability, ThrustNotIncreasingIsFlagged) {
   v[5].thrust_N = v[4].thrust_N * 0.999;
   flag_unreliable_steps(v);
   EXPECT_FALSE(v[5].reliable);
+}
+
+TEST(StepReliability, CurrentNotIncreasingIsFlagged) {
+  auto v = clean_steps();
+  v[2].current_A = v[1].current_A;
+  flag_unreliable_steps(v);
+  EXPECT_EQ(flagged(v), std::vector<double>{v[2].throttle});
+  EXPECT_NE(v[2].reason.find("current"), std::string::npos);
 }
 
 TEST(StepReliability, SyntheticVibrationStepIsFoundInALog) {
