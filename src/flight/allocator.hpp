@@ -44,7 +44,7 @@ struct AllocatorOutput {
   AllocatorStatus status = AllocatorStatus::Converged;
   bool fault = false;        // == (status == Fault)
   int iterations = 0;        // SQP iterations of this solve (0 for the pseudoinverse)
-  bool hit_max_iter = false; // this solve ran out of iterations
+  bool hit_max_iter = false; // this solve ran out of iterations (a fallback unless status == Converged)
   double residual = 0;       // ||G||: wrench error of the output (N and Nm stacked), body frame
   double objective = 0;      // O of the output (0 for the pseudoinverse)
   int consecutive_failures = 0;
@@ -55,6 +55,7 @@ struct AllocatorStats {
   long solves = 0;
   long fallbacks = 0;       // failed SQP solves answered by the pseudoinverse
   long max_iter_hits = 0;   // solves that ran out of iterations
+  long early_exits = 0;     // ... of which answered by their own (feasible, improved) iterate (guarded SQP)
   long nonfinite = 0;       // solves that produced NaN/inf
   long faults = 0;          // times max_fail was reached
 };

@@ -44,6 +44,19 @@ void SqpAllocator::reset(const ArmVector& arm_angle_rad) {
   }
 }
 
+void SqpAllocator::warm_start(const ArmVector& throttle, const ArmVector& arm_angle_rad, double dt_s) {
+  u_ = throttle;
+  a_ = arm_angle_rad;
+  a_prev_ = arm_angle_rad;
+  out_.throttle = throttle;
+  out_.arm_angle_rad = arm_angle_rad;
+  have_prev_ = true;
+  have_history_ = true;
+  fault_ = false;
+  consecutive_failures_ = 0;
+  estimate_multipliers(dt_s);
+}
+
 // Least-squares multipliers for the stationarity condition
 // J^T l = -grad O, J = [G_u G_a]: a consistent lambda for a new start point.
 void SqpAllocator::estimate_multipliers(double dt) {
@@ -61,6 +74,19 @@ void SqpAllocator::initialize_from_pinv(const Wrench& t) {
     a_prev_ = a_;
     have_history_ = true;
   }
+}
+
+bool SqpAllocator::restore_feasibility(const Wrench& t) {
+  model_.constraint_jacobian(u_, a_, Gu_, Ga_);
+  const Wrench G = model_.constraint(u_, a_, t);
+  const Eigen::Matrix<double, 6, 6> M = Gu_ * Gu_.transpose();
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(M);
+  if (ldlt.info() != Eigen::Success) return false;
+  const ArmVector du = -(Gu_.transpose() * ldlt.solve(G));
+  if (!du.allFinite()) return false;
+  u_ += du;
+  return u_.minCoeff() >= 0.0 && u_.maxCoeff() <= 1.0 &&
+         model_.constraint(u_, a_, t).norm() < model_.settings().tol_G;
 }
 
 double SqpAllocator::merit(const ArmVector& u, const ArmVector& a, const Wrench& t, double dt,
@@ -111,8 +137,10 @@ bool SqpAllocator::direction_guarded(const Wrench& t, double dt, ArmVector& du, 
   const Wrench G = model_.constraint(u_, a_, t);
   const AllocatorSettings& s = model_.settings();
   // Curvature floor on the arm-angle direction: the arm-velocity weight's own
-  // curvature, or a small multiple of the throttle weight when aw = 0.
-  const double floor_aa = std::max(2 * s.aw / (dt * dt), 1e-6 * s.uw);
+  // curvature (plus a tiny multiple of the throttle weight for aw = 0). Only
+  // blocks below it are modified, so where the per-tick problem is convex
+  // enough the step is the exact Newton step.
+  const double floor_aa = 2 * s.aw / (dt * dt) + 1e-8 * s.uw;
   // Per arm: W_i^-1 (symmetric 2 x 2), gradient g_i of the Lagrangian.
   ArmVector w11(n), w12(n), w22(n), gu(n), ga(n);
   Eigen::Matrix<double, 6, 6> S = Eigen::Matrix<double, 6, 6>::Zero();
@@ -177,6 +205,7 @@ const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
     }
     const bool paper = s.variant == SqpVariant::Paper;
     double O_prev = model_.objective(u_, a_, a_prev_, dt);
+    const double O_start = O_prev + 1e3 * model_.constraint(u_, a_, t).norm();
     ArmVector du, da;
     Vec6 dl;
     while (iter < s.max_iter) {
@@ -222,12 +251,18 @@ const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
       }
       O_prev = O;
     }
-    if (ok && !converged) {
-      ok = false;
+    out_.hit_max_iter = ok && !converged;
+    if (out_.hit_max_iter) {
       ++stats_.max_iter_hits;
-      out_.hit_max_iter = true;
-    } else {
-      out_.hit_max_iter = false;
+      // Guarded: out of iterations is not a failure when the iterate can be
+      // made to meet the wrench exactly by the least-norm throttle
+      // correction at its arm angles (G is linear in u) with throttles
+      // inside [0, 1] and a lower objective than the start: the allocation is
+      // valid, just not yet optimal, and the next tick continues from it.
+      // The paper's variant falls back to the pseudoinverse, which restarts
+      // the optimization from scratch (and can turn an arm by ~180 degrees).
+      ok = !paper && restore_feasibility(t) && model_.objective(u_, a_, a_prev_, dt) < O_start;
+      if (ok) ++stats_.early_exits;
     }
     if (ok && (u_.minCoeff() < 0.0 || u_.maxCoeff() > 1.0)) ok = false;
     if (!u_.allFinite() || !a_.allFinite() || !lambda_.allFinite()) {

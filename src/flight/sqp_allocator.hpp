@@ -42,6 +42,10 @@ class SqpAllocator final : public Allocator {
     reset();
     return allocate(in);
   }
+  // Makes (u, a) the previous solution (the next solve's start and arm
+  // history), with least-squares multipliers; clears the fault latch but not
+  // the counters. For validation and tests (e.g. perturbing a steady state).
+  void warm_start(const ArmVector& throttle, const ArmVector& arm_angle_rad, double dt_s);
 
  private:
   using Kkt = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2 * kMaxArms + 6, 2 * kMaxArms + 6>;
@@ -52,6 +56,7 @@ class SqpAllocator final : public Allocator {
   bool direction_guarded(const Wrench& t, double dt, ArmVector& du, ArmVector& da,
                          Eigen::Matrix<double, 6, 1>& dl);
   void estimate_multipliers(double dt);
+  bool restore_feasibility(const Wrench& t);
   void initialize_from_pinv(const Wrench& t);
   double merit(const ArmVector& u, const ArmVector& a, const Wrench& t, double dt, double rho) const;
 

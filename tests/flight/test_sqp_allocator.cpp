@@ -150,29 +150,27 @@ TEST_P(SqpAllocatorTest, NoHeapAllocationPerSolve) {
   EXPECT_EQ(test::heap_allocations() - before, 0);
 }
 
+// A request beyond the motors' capacity (6 x 13 N < 300 N) cannot be met
+// with throttles in [0, 1]: every solve fails, is answered by the (clamped)
+// pseudoinverse, and after max_fail consecutive failures the throttles are cut.
 TEST_P(SqpAllocatorTest, FailedSolvesFallBackThenFaultAfterMaxFail) {
-  AllocatorSettings s = with_variant(settings);
-  s.max_iter = 1;
-  s.tol_G = 1e-14;  // unreachable in one iteration away from the start
-  s.tol_O = 1e-14;
+  const AllocatorSettings s = with_variant(settings);
   SqpAllocator sqp(af, s);
   PinvAllocator pinv(af, s);
-  // the first solve starts at the pseudoinverse optimum of level hover: no step, converged
   EXPECT_EQ(sqp.allocate(hover(0, 0, 0)).status, AllocatorStatus::Converged);
   pinv.allocate(hover(0, 0, 0));
+  AllocatorInput too_much = hover(0, 0, 0);
+  too_much.force_world_N.z() = 300.0;
   for (int k = 0; k < s.max_fail - 1; ++k) {
-    const AllocatorInput in = hover(20.0 * (k + 1), 0, 0);
-    const AllocatorOutput& o = sqp.allocate(in);
+    const AllocatorOutput& o = sqp.allocate(too_much);
     EXPECT_EQ(o.status, AllocatorStatus::Fallback);
-    EXPECT_TRUE(o.hit_max_iter);
     EXPECT_FALSE(o.fault);
     EXPECT_EQ(o.consecutive_failures, k + 1);
-    // the fallback is the pseudoinverse answer (same wrench, zero error)
-    EXPECT_LT(o.residual, 1e-9);
-    const AllocatorOutput& p = pinv.allocate(in);
-    EXPECT_LT((o.throttle - p.throttle).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LE(o.throttle.maxCoeff(), 1.0);
+    const AllocatorOutput& p = pinv.allocate(too_much);
+    EXPECT_LT((o.throttle - p.throttle).cwiseAbs().maxCoeff(), 1e-12);  // the pseudoinverse answer
   }
-  const AllocatorOutput& o = sqp.allocate(hover(100, 0, 0));
+  const AllocatorOutput& o = sqp.allocate(too_much);
   EXPECT_EQ(o.status, AllocatorStatus::Fault);
   EXPECT_TRUE(o.fault);
   EXPECT_EQ(o.throttle.cwiseAbs().maxCoeff(), 0.0);
@@ -182,6 +180,7 @@ TEST_P(SqpAllocatorTest, FailedSolvesFallBackThenFaultAfterMaxFail) {
   sqp.reset();
   EXPECT_FALSE(sqp.fault());
   EXPECT_EQ(sqp.stats().fallbacks, 0);
+  EXPECT_EQ(sqp.allocate(hover(0, 0, 0)).status, AllocatorStatus::Converged);
 }
 
 TEST_P(SqpAllocatorTest, NonFiniteRequestNeverGivesNonFiniteOrOutOfRangeThrottles) {
