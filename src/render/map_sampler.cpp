@@ -69,6 +69,27 @@ MapValue MapSampler::at_up(const Eigen::Vector3d& up_body) const {
   return value(nearest_index(up_body));
 }
 
+MapValue MapSampler::interpolated_at_up(const Eigen::Vector3d& up_body) const {
+  if (!map_->is_grid || !values_) return at_up(up_body);
+  double roll, pitch;
+  roll_pitch_from_up(up_body, roll, pitch);
+  const auto& R = map_->roll_values;
+  const auto& P = map_->pitch_values;
+  const double fr = (rad2deg(roll) - R[0]) / (R[1] - R[0]), fp = (rad2deg(pitch) - P[0]) / (P[1] - P[0]);
+  const long i0 = long(std::floor(fr)), j0 = long(std::floor(fp));
+  if (i0 < 0 || j0 < 0 || i0 + 1 >= long(R.size()) || j0 + 1 >= long(P.size())) return at_up(up_body);
+  const double tr = fr - i0, tp = fp - j0;
+  double v = 0;
+  for (int di = 0; di < 2; ++di)
+    for (int dj = 0; dj < 2; ++dj) {
+      const std::size_t k = std::size_t(i0 + di) * P.size() + std::size_t(j0 + dj);
+      const double x = (*values_)[k];
+      if (map_->samples[k].status != PointStatus::Feasible || !std::isfinite(x)) return at_up(up_body);
+      v += (di ? tr : 1 - tr) * (dj ? tp : 1 - tp) * x;
+    }
+  return {PointStatus::Feasible, v};
+}
+
 MapValue MapSampler::at_roll_pitch(double roll_deg, double pitch_deg) const {
   if (map_->samples.empty()) return {};
   if (map_->is_grid) {

@@ -24,6 +24,9 @@ class MapSampler {
   MapValue at_roll_pitch(double roll_deg, double pitch_deg) const;
   // Nearest sample by up direction (unit vector, body frame).
   MapValue at_up(const Eigen::Vector3d& up_body) const;
+  // Smooth version for sphere views: on a roll/pitch grid, bilinear between the
+  // four surrounding cells when all four have values; nearest otherwise.
+  MapValue interpolated_at_up(const Eigen::Vector3d& up_body) const;
   std::size_t nearest_index(const Eigen::Vector3d& up_body) const;
 
  private:

@@ -55,7 +55,7 @@ void draw_sphere_views(cairo_t* cr, const MapSampler& sampler, const PanelOption
           continue;
         }
         const Eigen::Vector3d g = sphere_view_gravity(p, below, u, v);
-        const Rgb c = value_color(sampler.at_up(-g), opt);
+        const Rgb c = value_color(sampler.interpolated_at_up(-g), opt);
         auto b8 = [](double x) { return std::uint32_t(std::lround(std::clamp(x, 0.0, 1.0) * 255)); };
         row[px] = 0xff000000u | (b8(c.r) << 16) | (b8(c.g) << 8) | b8(c.b);
       }

@@ -53,3 +53,18 @@ TEST(MapSampler, GridLookupByUpDirection) {
   const Eigen::Vector3d up(0, 0.5, std::sqrt(3.0) / 2);
   EXPECT_NEAR(s.at_up(up).value, 0.6 + 0.4 * 210 / 360, 1e-12);
 }
+
+TEST(MapSampler, InterpolationIsExactForALinearMap) {
+  // X1 is linear in roll and X2 in pitch, so bilinear interpolation between
+  // 10 degree cells must give the exact values in between.
+  const OrientationMap m = test::linear_grid_map(10);
+  const MapSampler s1(m, "X1"), s2(m, "X2");
+  const Eigen::Vector3d up = up_in_body(deg2rad(33), deg2rad(12));
+  EXPECT_NEAR(s1.interpolated_at_up(up).value, 0.6 + 0.4 * 213 / 360, 1e-9);
+  EXPECT_NEAR(s2.interpolated_at_up(up).value, 0.3 + 0.7 * 192 / 360, 1e-9);
+  // Next to an infeasible cell it falls back to the nearest cell.
+  const OrientationMap f = test::linear_grid_map(10, 30);
+  const MapSampler sf(f, "X1");
+  EXPECT_EQ(sf.interpolated_at_up(up_in_body(deg2rad(37), deg2rad(12))).status, PointStatus::Infeasible);
+  EXPECT_EQ(sf.interpolated_at_up(up_in_body(deg2rad(27), deg2rad(12))).status, PointStatus::Feasible);
+}
