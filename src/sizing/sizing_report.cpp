@@ -25,6 +25,7 @@ nlohmann::json sizing_json(const SizingResult& r, const SizingInput& in) {
   j["x2"] = {{"min", r.x2.min}, {"max", r.x2.max}};
   j["x2_source"] = r.x2.source;
   j["x2_min_at_deg"] = {{"roll", r.x2.min_roll_deg}, {"pitch", r.x2.min_pitch_deg}};
+  j["x2_max_at_deg"] = {{"roll", r.x2.max_roll_deg}, {"pitch", r.x2.max_pitch_deg}};
   j["hover_thrust_per_motor_N"] = range(r.hover_thrust_N);
   j["margin"] = in.margin;
   j["required_max_thrust_per_motor_N"] = r.required_max_thrust_N;
