@@ -28,6 +28,7 @@ struct Args {
   std::string bus, hardware = "configs/hardware/momav.yaml", airframe = "momav";
   std::string trajectory = "orientation-sweep", setpoints, allocator = "sqp", log = "results/flight-log.csv";
   double rate = 250, duration = 0, min_battery = 21.0, stale_pose_ms = 100, rest = 2.0;
+  std::string motor;
   std::string pose = "natnet", natnet_version = "4.1", natnet_group = "239.255.42.99", natnet_interface = "0.0.0.0";
   int natnet_port = 1511, rigid_body_id = 1, udp_port = 5005;
   bool natnet_y_up = false;
@@ -111,6 +112,7 @@ void run_sim(const Args& a) {
   o.loop.stale_pose_s = a.stale_pose_ms * 1e-3;
   o.fast = a.fast;
   o.max_duration_s = a.duration;
+  o.plant.motor_file = a.motor;
   SimFlight f(o, *sp);
   f.log().set_sink(print_line, nullptr);
   const auto w0 = std::chrono::steady_clock::now();
@@ -217,6 +219,9 @@ void setup(CLI::App& parent) {
   c->add_option("--setpoints", a->setpoints, "CSV of set-points t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg (instead of --trajectory)");
   c->add_option("--rest", a->rest, "hold at the start and end of a paper trajectory, s")->capture_default_str();
   c->add_option("--allocator", a->allocator, "sqp | pinv")->capture_default_str();
+  c->add_option("--motor", a->motor,
+                "simulation: fitted motor model (configs/motors/NAME.yaml) for the simulated motors; "
+                "default the airframe's linear constants");
   c->add_flag("--fast", a->fast, "simulation: run faster than real time (same fixed step)");
   c->add_option("--duration", a->duration, "stop after this many seconds (0: the trajectory's length)");
   c->add_option("--log", a->log, "CSV flight log")->capture_default_str();

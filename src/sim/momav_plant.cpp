@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "io/errors.hpp"
+#include "sizing/motor_model.hpp"
 
 namespace momav::sim {
 namespace {
@@ -23,6 +24,11 @@ MomavPlant::MomavPlant(const Airframe& airframe, const hw::HardwareConfig& wirin
       motor_ctl_(wiring.failsafe_timeout_s, wiring.watchdog_hold_s) {
   if (af_.motor.has_thrust()) opts_.motor.thrust_constant_N = af_.motor.thrust_constant_N;
   if (af_.motor.has_torque()) opts_.motor.torque_constant_Nm = af_.motor.torque_constant_Nm;
+  if (!o.motor_file.empty()) {
+    fitted_ = std::make_unique<sizing::MotorModel>(
+        sizing::load_motor_model(o.motor_file).at_voltage(o.battery_open_circuit_V));
+    opts_.motor.fitted = fitted_.get();
+  }
   body_.state() = o.initial;
   for (int i = 0; i < hw::kMomavArms; ++i) {
     arms_[i] = ArmActuator(o.arm, o.physics_step_s, o.initial_arm_angle_rad[i]);
@@ -38,6 +44,8 @@ MomavPlant::MomavPlant(const Airframe& airframe, const hw::HardwareConfig& wirin
   bus_.attach(wiring.motor_address, &motor_ctl_);
   for (int k = 0; k < hw::kArmControllers; ++k) bus_.attach(wiring.arm_controllers[k].address, arm_ctl_[k].get());
 }
+
+MomavPlant::~MomavPlant() = default;
 
 void MomavPlant::actuator_wrench(Eigen::Vector3d& f, Eigen::Vector3d& m) const {
   f.setZero();

@@ -6,6 +6,7 @@
 // with a fixed physics step. No allocation after construction.
 #include <array>
 #include <memory>
+#include <string>
 
 #include "core/airframe.hpp"
 #include "hardware/hardware_config.hpp"
@@ -15,12 +16,17 @@
 #include "sim/rigid_body.hpp"
 #include "sim/simulated_controllers.hpp"
 
+namespace momav::sizing {
+class MotorModel;
+}
+
 namespace momav::sim {
 
 struct PlantOptions {
   double physics_step_s = 0.001;
   ArmActuatorParams arm;
   MotorParams motor;                 // thrust/torque constants overwritten from the airframe when it has them
+  std::string motor_file;            // optional fitted motor model (configs/motors/*.yaml), at the battery voltage
   double battery_open_circuit_V = 25.0;
   double battery_resistance_ohm = 0.02;
   RigidBodyState initial;
@@ -33,6 +39,7 @@ class MomavPlant {
   MomavPlant(const Airframe& airframe, const hw::HardwareConfig& wiring, PlantOptions options = {});
   MomavPlant(const MomavPlant&) = delete;
   MomavPlant& operator=(const MomavPlant&) = delete;
+  ~MomavPlant();
 
   hw::SimulatedI2cBus& bus() { return bus_; }
   void advance(double dt_s);
@@ -53,6 +60,7 @@ class MomavPlant {
   const Airframe& af_;
   hw::HardwareConfig wiring_;
   PlantOptions opts_;
+  std::unique_ptr<sizing::MotorModel> fitted_;
   RigidBody body_;
   std::array<ArmActuator, hw::kMomavArms> arms_;
   std::array<MotorModel, hw::kMomavArms> motors_;

@@ -1,5 +1,7 @@
 #include "sim/motor_model.hpp"
 
+#include "sizing/motor_model.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,7 +16,26 @@ void MotorModel::step(double u, double dt) {
   }
 }
 
-double MotorModel::current_A() const { return p_.current_at_full_A * std::pow(std::max(u_eff_, 0.0), 1.5); }
-double MotorModel::rpm() const { return p_.rpm_at_full * std::sqrt(std::max(u_eff_, 0.0)); }
+double MotorModel::thrust_N() const {
+  if (p_.fitted) return u_eff_ > 0 ? std::max(0.0, p_.fitted->thrust_extrapolated(u_eff_)) : 0.0;
+  return p_.thrust_constant_N * u_eff_;
+}
+
+double MotorModel::torque_Nm() const {
+  return p_.thrust_constant_N > 0 ? thrust_N() * p_.torque_constant_Nm / p_.thrust_constant_N : 0.0;
+}
+
+double MotorModel::current_A() const {
+  if (p_.fitted) {
+    const double T = thrust_N();
+    return T > 0 ? std::max(0.0, p_.fitted->current_extrapolated(T)) : 0.0;
+  }
+  return p_.current_at_full_A * std::pow(std::max(u_eff_, 0.0), 1.5);
+}
+
+double MotorModel::rpm() const {
+  const double full = p_.fitted ? p_.fitted->thrust_constant_N() : p_.thrust_constant_N;
+  return full > 0 ? p_.rpm_at_full * std::sqrt(std::max(thrust_N(), 0.0) / full) : 0.0;
+}
 
 }  // namespace momav::sim

@@ -5,6 +5,14 @@
 // lag. Current and rpm are only for the simulated telemetry: current from
 // power ~ thrust^1.5 scaled to the thrust stand's 22.8 A at 80 % throttle,
 // rpm ~ sqrt(thrust). docs/flight.md.
+// With a fitted motor model from the sizing work (sizing/motor_model.hpp,
+// configs/motors/*.yaml) thrust T(u) and current I(T) come from its curves
+// (extrapolated along the end tangent outside the stand's range), the drag
+// torque stays proportional to thrust (tau / mu per newton).
+namespace momav::sizing {
+class MotorModel;
+}
+
 namespace momav::sim {
 
 struct MotorParams {
@@ -13,6 +21,7 @@ struct MotorParams {
   double time_constant_s = 0.02;   // spin-up lag (assumed; 0 = instantaneous)
   double current_at_full_A = 31.9; // 22.8 A at u = 0.8: 22.8 / 0.8^1.5
   double rpm_at_full = 17000;
+  const sizing::MotorModel* fitted = nullptr;  // optional; must outlive the motor
 };
 
 class MotorModel {
@@ -20,8 +29,8 @@ class MotorModel {
   explicit MotorModel(MotorParams p = {}) : p_(p) {}
   void step(double throttle, double dt_s);
   void reset(double throttle = 0) { u_eff_ = throttle; }
-  double thrust_N() const { return p_.thrust_constant_N * u_eff_; }
-  double torque_Nm() const { return p_.torque_constant_Nm * u_eff_; }  // magnitude, along s_i n_i
+  double thrust_N() const;
+  double torque_Nm() const;  // magnitude, along s_i n_i
   double current_A() const;
   double rpm() const;
   double effective_throttle() const { return u_eff_; }
