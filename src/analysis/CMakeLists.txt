@@ -1,4 +1,5 @@
 file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(momav_analysis STATIC ${SOURCES})
-target_link_libraries(momav_analysis PUBLIC momav_core momav_io)
+# NLopt for the worst-case orientation search.
+target_link_libraries(momav_analysis PUBLIC momav_core momav_io PRIVATE NLopt::nlopt)
 set_property(GLOBAL APPEND PROPERTY MOMAV_LAYERS momav_analysis)

@@ -3,6 +3,9 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "core/hover_dual_newton.hpp"
+#include "core/hover_minmax.hpp"
+
 namespace momav {
 
 const char* to_string(HoverStatus s) {
@@ -14,7 +17,8 @@ const char* to_string(HoverStatus s) {
   return "?";
 }
 
-HoverProblem::HoverProblem(const WrenchMap& map, HoverLimits limits) : map_(&map), limits_(std::move(limits)) {
+HoverProblem::HoverProblem(const WrenchMap& map, HoverLimits limits, HoverObjective objective)
+    : map_(&map), limits_(std::move(limits)), objective_(objective) {
   const Eigen::MatrixXd A = map.matrix();
   // P = A^T (A A^T)^-1; A has full row rank (validated airframe).
   const Eigen::Matrix<double, 6, 6> AAt = A * A.transpose();
@@ -42,6 +46,10 @@ bool HoverProblem::within_limits(const DofVector& w, double tol) const {
 }
 
 HoverResult HoverProblem::solve(const Wrench& target, HoverSolver solver, const DofVector* warm_start) const {
+  if (objective_ == HoverObjective::MinMax) {
+    if (solver == HoverSolver::Ipopt) return solve_hover_minmax_ipopt(*map_, limits_, target, warm_start);
+    return solve_hover_minmax_fast(*map_, solver == HoverSolver::ClosedForm ? HoverLimits{} : limits_, target);
+  }
   if (solver != HoverSolver::Ipopt) {
     HoverResult r;
     r.w = least_norm(target);
@@ -50,6 +58,8 @@ HoverResult HoverProblem::solve(const Wrench& target, HoverSolver solver, const 
       r.thrust = map_->thrust_magnitudes(r.w);
       return r;
     }
+    r = solve_hover_dual_newton(*map_, limits_, target);
+    if (r.status != HoverStatus::SolverFailed) return r;
   }
   return solve_hover_ipopt(*map_, limits_, target, warm_start);
 }

@@ -9,6 +9,10 @@
 // w = A^T (A A^T)^-1 t (closed form, the fast path); otherwise Ipopt
 // (core/hover_ipopt.cpp). Rotating arms turn through 360 degrees, so
 // "unidirectional" does not restrict them.
+// Auto with active bounds uses the exact dual Newton solver
+// (core/hover_dual_newton.hpp) and falls back to Ipopt only when it cannot
+// decide. Objective MinMax minimizes the largest thrust instead
+// (core/hover_minmax.hpp); Ipopt forces its Ipopt epigraph form.
 #include <string>
 
 #include "core/wrench_map.hpp"
@@ -25,6 +29,9 @@ struct HoverLimits {
 
 enum class HoverStatus { Optimal, Infeasible, SolverFailed };
 enum class HoverSolver { Auto, ClosedForm, Ipopt };
+// LeastSquares: the paper's sum |f_i|^2. MinMax: minimize max_i |f_i| (the
+// least-norm allocation among the min-max optima).
+enum class HoverObjective { LeastSquares, MinMax };
 
 const char* to_string(HoverStatus s);
 
@@ -40,10 +47,12 @@ struct HoverResult {
 
 class HoverProblem {
  public:
-  HoverProblem(const WrenchMap& map, HoverLimits limits = {});
+  HoverProblem(const WrenchMap& map, HoverLimits limits = {},
+               HoverObjective objective = HoverObjective::LeastSquares);
 
   const WrenchMap& map() const { return *map_; }
   const HoverLimits& limits() const { return limits_; }
+  HoverObjective objective() const { return objective_; }
 
   // Unconstrained least-norm allocation of a wrench (closed form).
   DofVector least_norm(const Wrench& target) const { return P_ * target; }
@@ -52,14 +61,17 @@ class HoverProblem {
   bool within_limits(const DofVector& w, double tol = 1e-9) const;
 
   // Solves for a target wrench. Auto: the closed form when it satisfies the
-  // limits (it is then optimal), Ipopt otherwise. ClosedForm: the paper's
-  // unbounded problem, limits ignored. Ipopt: Ipopt always.
+  // limits (it is then optimal), else the exact dual Newton solver, Ipopt
+  // where that cannot decide. ClosedForm: the paper's unbounded problem,
+  // limits ignored. Ipopt: Ipopt always. With MinMax: Auto/ClosedForm use the
+  // fast bisection (ClosedForm without the limits), Ipopt the epigraph form.
   HoverResult solve(const Wrench& target, HoverSolver solver = HoverSolver::Auto,
                     const DofVector* warm_start = nullptr) const;
 
  private:
   const WrenchMap* map_;
   HoverLimits limits_;
+  HoverObjective objective_ = HoverObjective::LeastSquares;
   Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxDof, 6> P_;  // pseudoinverse of A
 };
 

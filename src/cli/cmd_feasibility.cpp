@@ -1,0 +1,167 @@
+// momav feasibility GEOMETRY --mass KG --max-thrust N [--unidirectional]:
+// can it hover at every orientation within the motor limits, and with what
+// control margin (analysis/feasibility.hpp)? Exit 0 all feasible, 3 not.
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "analysis/efficiency_report.hpp"
+#include "analysis/feasibility.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/common.hpp"
+#include "core/airframe.hpp"
+#include "io/atomic_file.hpp"
+#include "io/data_paths.hpp"
+#include "io/errors.hpp"
+
+namespace momav::cli {
+namespace {
+
+struct Args {
+  std::string geometry;
+  std::string grid = "paper";
+  std::string solver = "auto";
+  std::string objective = "least-squares";
+  std::string out = "results";
+  bool unidirectional = false;
+  double max_thrust = 0;
+  double mass = 0;
+  bool json = false;
+  bool no_csv = false;
+  bool no_margins = false;
+  int polygon_sides = 16;
+  int threads = 0;
+};
+
+nlohmann::json at(const OrientationGrid& g, std::size_t k) {
+  return {{"roll_deg", g.points[k].roll_deg}, {"pitch_deg", g.points[k].pitch_deg}};
+}
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+void run(const Args& a) {
+  const OrientationGrid grid = make_grid(a.grid);
+  FeasibilityOptions opt;
+  if (a.solver == "auto") opt.solver = HoverSolver::Auto;
+  else if (a.solver == "ipopt") opt.solver = HoverSolver::Ipopt;
+  else throw InputError("", "--solver", "expected auto or ipopt, got '" + a.solver + "'");
+  if (a.objective == "least-squares") opt.objective = HoverObjective::LeastSquares;
+  else if (a.objective == "minmax") opt.objective = HoverObjective::MinMax;
+  else throw InputError("", "--objective", "expected least-squares or minmax, got '" + a.objective + "'");
+  opt.unidirectional = a.unidirectional;
+  opt.margins = !a.no_margins;
+  opt.polygon_sides = a.polygon_sides;
+  opt.threads = a.threads;
+  const Airframe af = load_airframe(io::resolve_data_file(a.geometry, "geometries", ".yaml"));
+  if (a.mass != 0) opt.mass_kg = require_positive(a.mass, "--mass");
+  else if (af.mass_kg) opt.mass_kg = *af.mass_kg;
+  else throw InputError(af.source_file, "--mass", "needed (the file has no mass_kg)");
+  opt.max_thrust_N = require_positive(a.max_thrust, "--max-thrust");
+  validate_feasibility_options(af, opt);
+  if (!a.no_csv) io::ensure_directory(a.out);
+
+  const FeasibilityMap map = compute_feasibility(af, grid, opt);
+  const FeasibilitySummary s = summarize(map);
+  std::string path;
+  if (!a.no_csv) {
+    std::string name = "feasibility_" + af.name;
+    if (opt.unidirectional) name += "_unidirectional";
+    name += fmt::format("_m{:g}kg_max{:g}N", opt.mass_kg, opt.max_thrust_N);
+    if (opt.objective == HoverObjective::MinMax) name += "_minmax";
+    path = (std::filesystem::path(a.out) / (name + ".csv")).string();
+    write_feasibility_csv(map, path);
+  }
+  nlohmann::json infeasible = nlohmann::json::array(), failed = nlohmann::json::array();
+  for (std::size_t k = 0; k < map.points.size(); ++k) {
+    if (map.points[k].status == HoverStatus::Infeasible) infeasible.push_back(at(grid, k));
+    if (map.points[k].status == HoverStatus::SolverFailed) {
+      nlohmann::json j = at(grid, k);
+      j["message"] = map.points[k].message;
+      failed.push_back(j);
+    }
+  }
+  if (a.json) {
+    nlohmann::json j;
+    j["name"] = af.name;
+    j["file"] = af.source_file;
+    j["grid"] = grid.spec;
+    j["mass_kg"] = opt.mass_kg;
+    j["weight_N"] = map.weight_N;
+    j["max_thrust_N"] = opt.max_thrust_N;
+    j["unidirectional"] = opt.unidirectional;
+    j["objective"] = a.objective;
+    j["orientations"] = s.orientations;
+    j["feasible"] = s.feasible;
+    j["feasible_fraction"] = s.feasible_fraction;
+    j["min_force_margin_N"] = opt.margins ? num(s.min_force_margin_N) : nlohmann::json(nullptr);
+    j["min_torque_margin_Nm"] = opt.margins ? num(s.min_torque_margin_Nm) : nlohmann::json(nullptr);
+    if (opt.margins && s.feasible) {
+      j["min_force_margin_at"] = at(grid, s.argmin_force);
+      j["min_torque_margin_at"] = at(grid, s.argmin_torque);
+      j["force_margin_error_bound_N"] = s.force_margin_error_N;
+      j["torque_margin_error_bound_Nm"] = s.torque_margin_error_Nm;
+      j["attainable_set"] = {{"generators", map.hull_generators}, {"facets", map.hull_facets},
+                             {"exact", map.hull_exact}, {"polygon_sides", opt.polygon_sides},
+                             {"shrink", map.hull_shrink}};
+    }
+    j["X2_min"] = s.feasible ? nlohmann::json(s.X2.min) : nlohmann::json(nullptr);
+    j["infeasible"] = infeasible;
+    j["failed"] = failed;
+    j["ipopt_solves"] = map.ipopt_solves;
+    if (!path.empty()) j["csv"] = path;
+    print_json(j);
+  } else {
+    std::cout << fmt::format("{}: mass {:g} kg (weight {:.3f} N), max thrust {:g} N per motor{}, grid {}\n", af.name,
+                             opt.mass_kg, map.weight_N, opt.max_thrust_N,
+                             opt.unidirectional ? " (unidirectional)" : "", grid.spec);
+    std::cout << fmt::format("feasible: {} of {} orientations ({:.2f}%), infeasible {}, solver failures {}\n",
+                             s.feasible, s.orientations, 100.0 * s.feasible_fraction, s.infeasible, s.failed);
+    if (s.feasible && opt.margins) {
+      const auto& pf = grid.points[s.argmin_force];
+      const auto& pt = grid.points[s.argmin_torque];
+      std::cout << fmt::format("min force margin  {:.4f} N  at (roll, pitch) = ({:.1f}, {:.1f}) deg  (error <= {:.2g} N)\n",
+                               s.min_force_margin_N, pf.roll_deg, pf.pitch_deg, s.force_margin_error_N);
+      std::cout << fmt::format("min torque margin {:.4f} Nm at (roll, pitch) = ({:.1f}, {:.1f}) deg  (error <= {:.2g} Nm)\n",
+                               s.min_torque_margin_Nm, pt.roll_deg, pt.pitch_deg, s.torque_margin_error_Nm);
+      std::cout << fmt::format("attainable set: zonotope, {} generators, {} facets ({})\n", map.hull_generators,
+                               map.hull_facets,
+                               map.hull_exact ? "exact" : fmt::format("disks sampled by inscribed {}-gons, inner; "
+                                                                      "contains {:.5f} x the true set",
+                                                                      opt.polygon_sides, map.hull_shrink));
+    }
+    if (s.feasible) std::cout << fmt::format("X2 min {:.4f}, X1 min {:.4f}\n", s.X2.min, s.X1.min);
+    if (!path.empty()) std::cout << "map written to " << path << "\n";
+  }
+  for (const auto& f : failed)
+    std::cerr << fmt::format("warning: solver failure at roll {} pitch {}: {}\n", f["roll_deg"].get<double>(),
+                             f["pitch_deg"].get<double>(), f["message"].get<std::string>());
+  set_exit_status(s.all_feasible() ? kExitOk : kExitAnswerNo);
+}
+
+void setup(CLI::App& parent) {
+  auto args = std::make_shared<Args>();
+  CLI::App* c = parent.add_subcommand(
+      "feasibility", "can it hover at every orientation within the motor limits, and with what control margin?");
+  c->add_option("geometry", args->geometry, "airframe file (or name in geometries/)")->required();
+  c->add_option("--mass", args->mass, "mass, kg (default: the file's mass_kg)");
+  c->add_option("--max-thrust", args->max_thrust, "per-motor thrust limit, N")->required();
+  c->add_flag("--unidirectional", args->unidirectional, "fixed-tilt propellers push only (thrust >= 0)");
+  c->add_option("--grid", args->grid, "paper | paper:STEP_DEG | sphere:N")->capture_default_str();
+  c->add_option("--solver", args->solver, "auto (closed form / exact dual Newton, Ipopt fallback) | ipopt")
+      ->capture_default_str();
+  c->add_option("--objective", args->objective, "least-squares | minmax (allocation reported in the map)")
+      ->capture_default_str();
+  c->add_option("--out", args->out, "directory for the CSV map")->capture_default_str();
+  c->add_option("--polygon-sides", args->polygon_sides,
+                "vertices sampled on each rotating arm's thrust disk for the attainable set (even, 4..64)")
+      ->capture_default_str();
+  c->add_flag("--no-margins", args->no_margins, "skip the control margins (attainable set)");
+  c->add_flag("--json", args->json, "print the summary as JSON on stdout");
+  c->add_flag("--no-csv", args->no_csv, "do not write the CSV map");
+  c->add_option("--threads", args->threads, "worker threads (0 = all cores)");
+  c->callback([args] { run(*args); });
+}
+
+}  // namespace
+MOMAV_COMMAND("", setup);
+}  // namespace momav::cli
