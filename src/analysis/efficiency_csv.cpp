@@ -203,7 +203,10 @@ OrientationMap orientation_map_from(const EfficiencyMap& map) {
 
 std::string map_name_from_path(const std::string& path) {
   std::string stem = std::filesystem::path(path).stem().string();
-  static const std::regex re("^(?:efficiency|feasibility)_(.+?)(?:_unidirectional)?(?:_max[0-9.eE+-]+N)?$");
+  // efficiency_<name>[_unidirectional][_max<F>N] and
+  // feasibility_<name>[_unidirectional]_m<M>kg_max<F>N[_minmax].
+  static const std::regex re(
+      "^(?:efficiency|feasibility)_(.+?)(?:_unidirectional)?(?:_m[0-9.eE+-]+kg)?(?:_max[0-9.eE+-]+N)?(?:_minmax)?$");
   std::smatch mt;
   if (std::regex_match(stem, mt, re)) return mt[1].str();
   return stem;

@@ -36,21 +36,14 @@ ColorScale plot_scale(const OrientationMap& map, const std::string& metric, cons
 }
 
 std::string title_from_stem(const std::string& stem) {
-  std::string s = stem;
-  for (const char* p : {"efficiency_", "feasibility_"})
-    if (s.rfind(p, 0) == 0) s = s.substr(std::string(p).size());
-  const std::string uni = "_unidirectional";
-  std::string suffix;
-  if (auto k = s.find(uni); k != std::string::npos) {
-    suffix = " (unidirectional" + s.substr(k + uni.size()) + ")";
-    s = s.substr(0, k);
-  } else if (auto m = s.rfind("_max"); m != std::string::npos && s.back() == 'N') {
-    suffix = " (" + s.substr(m + 1) + ")";
-    s = s.substr(0, m);
-  }
-  for (auto& c : suffix)
+  // The geometry name, then the run's options from the rest of the file name.
+  const std::string name = map_name_from_path(stem + ".csv");
+  const auto at = stem.find(name);
+  std::string rest = at == std::string::npos ? "" : stem.substr(at + name.size());
+  while (!rest.empty() && rest.front() == '_') rest.erase(rest.begin());
+  for (auto& c : rest)
     if (c == '_') c = ' ';
-  return s + suffix;
+  return rest.empty() ? name : name + " (" + rest + ")";
 }
 
 std::vector<std::string> write_map_figures(const OrientationMap& map, const std::string& stem, const PlotRequest& req) {

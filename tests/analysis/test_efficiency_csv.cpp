@@ -165,5 +165,22 @@ TEST(EfficiencyCsv, NamesFromEfficiencyFileNames) {
   EXPECT_EQ(map_name_from_path("efficiency_momav_max13N.csv"), "momav");
   EXPECT_EQ(map_name_from_path("efficiency_momav_unidirectional_max6.5N.csv"), "momav");
   EXPECT_EQ(map_name_from_path("feasibility_hex_fix.csv"), "hex_fix");
+  EXPECT_EQ(map_name_from_path("results/feasibility_momav_m2.5kg_max13N.csv"), "momav");
+  EXPECT_EQ(map_name_from_path("feasibility_oct_fix_unidirectional_m2kg_max6.5N_minmax.csv"), "oct_fix");
   EXPECT_EQ(map_name_from_path("mine.csv"), "mine");
+}
+
+TEST(EfficiencyCsv, FeasibilityCsvColumnsAreMetricsToo) {
+  // The columns write_feasibility_csv writes (issue 3): margins are plottable metrics.
+  const OrientationMap m = parse_orientation_csv(
+      "roll_deg,pitch_deg,yaw_deg,up_x,up_y,up_z,status,X1,X2,force_margin_N,torque_margin_Nm,"
+      "force_margin_outer_N,torque_margin_outer_Nm,thrust_N_0\n"
+      "0,0,0,0,0,1,optimal,0.9,0.7,3.5,0.2,3.6,0.25,5\n"
+      "0,90,0,-1,0,0,infeasible,,,,,,,\n",
+      "feasibility_momav_m2.5kg_max13N.csv");
+  EXPECT_EQ(m.name, "momav");
+  ASSERT_TRUE(m.has_metric("force_margin_N"));
+  EXPECT_DOUBLE_EQ(m.metric("force_margin_N")[0], 3.5);
+  EXPECT_TRUE(std::isnan(m.metric("X1")[1]));
+  EXPECT_EQ(m.samples[1].status, PointStatus::Infeasible);
 }

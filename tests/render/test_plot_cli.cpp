@@ -22,6 +22,9 @@ TEST(PlotCli, TitlesFromFileStems) {
   EXPECT_EQ(render::title_from_stem("efficiency_oct_rot"), "oct_rot");
   EXPECT_EQ(render::title_from_stem("efficiency_odar_fix_unidirectional"), "odar_fix (unidirectional)");
   EXPECT_EQ(render::title_from_stem("efficiency_momav_max13N"), "momav (max13N)");
+  EXPECT_EQ(render::title_from_stem("feasibility_momav_unidirectional_m2.5kg_max13N_minmax"),
+            "momav (unidirectional m2.5kg max13N minmax)");
+  EXPECT_EQ(render::title_from_stem("mine"), "mine");
 }
 
 TEST(PlotCli, EfficiencyPlotThenReplotFromTheCsv) {
