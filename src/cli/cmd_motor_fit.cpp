@@ -27,7 +27,9 @@ void run(const Args& a) {
              : !a.out.empty() ? std::filesystem::path(a.out).stem().string()
                               : std::filesystem::path(a.logs.front()).stem().string();
   const auto band = parse_numbers(a.band, 2, "--band");
-  const std::vector<sizing::StepAverage> steps = sizing::stand_steps(a.logs, opt);
+  std::vector<std::string> warnings;
+  const std::vector<sizing::StepAverage> steps = sizing::stand_steps(a.logs, opt, &warnings);
+  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   for (const auto& s : steps)
     if (!s.reliable)
       std::cerr << "warning: " << s.log << ": step at throttle " << s.throttle << " not fitted: " << s.reason << "\n";

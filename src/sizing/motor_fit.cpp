@@ -8,10 +8,15 @@
 
 namespace momav::sizing {
 
-std::vector<StepAverage> stand_steps(const std::vector<std::string>& logs, const MotorFitOptions& opt) {
+std::vector<StepAverage> stand_steps(const std::vector<std::string>& logs, const MotorFitOptions& opt,
+                                     std::vector<std::string>* warnings) {
   std::vector<StepAverage> all;
   for (const auto& path : logs) {
-    std::vector<StepAverage> s = average_steps(read_thrust_stand_log(path), opt.steps);
+    const ThrustStandLog log = read_thrust_stand_log(path);
+    if (warnings && log.dropped_lines > 0)
+      warnings->push_back(fmt::format("{}: {} lines with NaN/inf/empty values dropped (first at line {})", path,
+                                      log.dropped_lines, log.first_dropped_line));
+    std::vector<StepAverage> s = average_steps(log, opt.steps);
     flag_unreliable_steps(s, opt.reliability);
     if (opt.voltage_V)
       for (auto& st : s) {

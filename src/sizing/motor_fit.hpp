@@ -24,7 +24,9 @@ struct MotorFitOptions {
 };
 
 // Reads, averages and flags the steps of each log (flagging is per run).
-std::vector<StepAverage> stand_steps(const std::vector<std::string>& logs, const MotorFitOptions& opt);
+// Dropped NaN lines are reported in `warnings` (if given).
+std::vector<StepAverage> stand_steps(const std::vector<std::string>& logs, const MotorFitOptions& opt,
+                                     std::vector<std::string>* warnings = nullptr);
 // Builds the model; throws InputError when fewer than 4 reliable steps remain
 // or thrust/current do not increase over them. With several runs, steps at
 // the same throttle are averaged.

@@ -34,6 +34,24 @@ TEST(MotorFitCommand, WritesAModelAndPrintsTheStepTable) {
   EXPECT_NEAR(m.thrust(0.5), 22 * 0.25 + 1.0, 0.08);
 }
 
+TEST(MotorFitCommand, FewNanLinesAreDroppedWithAWarning) {
+  const std::string dir = test::temp_dir("cmd_fit_nan");
+  std::string csv = test::SyntheticStand{}.csv();
+  // Blank the current of one line in the middle of the file.
+  std::size_t pos = csv.size() / 2;
+  pos = csv.find('\n', pos) + 1;
+  const std::size_t end = csv.find('\n', pos);
+  std::string line = csv.substr(pos, end - pos);
+  std::size_t c = 0;
+  for (int k = 0; k < 6; ++k) c = line.find(',', c) + 1;  // esc_curr is the 7th field
+  line.replace(c, line.find(',', c) - c, "nan");
+  csv.replace(pos, end - pos, line);
+  const auto r = test::run_momav("motor fit '" + write(dir, "nan1.csv", csv) + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("1 lines with NaN/inf/empty values dropped"));
+  EXPECT_NO_THROW(nlohmann::json::parse(r.out));
+}
+
 TEST(MotorFitCommand, JsonHasStepsAndModel) {
   const std::string dir = test::temp_dir("cmd_fit_json");
   const std::string log = write(dir, "syn.csv", test::SyntheticStand{}.csv());
