@@ -1,10 +1,20 @@
 #include "sizing/hover_envelope.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 
 #include "analysis/efficiency.hpp"
 #include "core/orientation_grid.hpp"
 #include "io/errors.hpp"
+
+// The exact worst case (NLopt search, another engineer's analysis/worst_case.hpp)
+// is used for the X2 minimum when it is part of the build.
+#if __has_include("analysis/worst_case.hpp")
+#include "analysis/worst_case.hpp"
+#define MOMAV_SIZING_HAVE_WORST_CASE 1
+#else
+#define MOMAV_SIZING_HAVE_WORST_CASE 0
+#endif
 
 namespace momav::sizing {
 
@@ -42,6 +52,19 @@ HoverEnvelope hover_envelope(const Airframe& af, const EnvelopeOptions& opt) {
   }
   if (env.thrust_per_weight.empty())
     throw InputError(af.source_file, "arms", "the airframe cannot hover at any sampled orientation");
+#if MOMAV_SIZING_HAVE_WORST_CASE
+  if (opt.exact_worst_case) {
+    WorstCaseOptions wo;
+    wo.metric = WorstMetric::X2;
+    const WorstCaseResult w = find_worst_case(af, wo);
+    if (std::isfinite(w.min) && w.min <= env.x2.min) {
+      env.x2.min = w.min;
+      env.x2.min_roll_deg = w.roll_deg;
+      env.x2.min_pitch_deg = w.pitch_deg;
+    }
+    env.x2.source = "min: worst-case (NLopt search); max: " + source;
+  }
+#endif
   return env;
 }
 

@@ -3,10 +3,13 @@
 // all orientations (paper Eq. 3) and the per-motor thrust distribution at each
 // sampled orientation (for hover power).
 //
-// x2_range() is the one place that decides where X2 extremes come from. Now:
+// hover_envelope() is the one place that decides where X2 extremes come from:
 // the extremes of compute_efficiency over the paper grid (2 degree roll x
-// pitch) plus a Fibonacci sphere of gravity directions ("grid" source). When
-// the exact worst case (analysis/worst_case.hpp) lands, switch here.
+// pitch) plus a Fibonacci sphere of gravity directions ("grid:..." source);
+// when analysis/worst_case.hpp is in the build and exact_worst_case is set,
+// the minimum comes from its NLopt search (never above the grid minimum) and
+// the source says "min: worst-case (NLopt search); max: grid:...". The
+// maximum stays the grid's (the search only minimizes).
 #include <string>
 #include <vector>
 
@@ -32,6 +35,7 @@ struct EnvelopeOptions {
   int sphere_points = 2000;
   bool paper_grid = true;
   bool progress = true;
+  bool exact_worst_case = true;  // use analysis/worst_case.hpp for the minimum when available
 };
 
 // Throws InputError when no sampled orientation can hover.

@@ -18,7 +18,7 @@ TEST(HoverEnvelope, OctahedronX2RangeFromThePaper) {
   const HoverEnvelope env = hover_envelope(af, opt);
   EXPECT_NEAR(env.x2.min, 2.0 / 3.0, 0.003);
   EXPECT_NEAR(env.x2.max, 0.816, 0.005);
-  EXPECT_EQ(env.x2.source, "grid:paper+sphere:2000");
+  EXPECT_NE(env.x2.source.find("grid:paper+sphere:2000"), std::string::npos) << env.x2.source;
   EXPECT_EQ(env.orientations, 181u * 181u + 2000u);
   EXPECT_EQ(env.infeasible, 0u);
   ASSERT_EQ(env.thrust_per_weight.size(), env.orientations);
@@ -31,6 +31,16 @@ TEST(HoverEnvelope, OctahedronX2RangeFromThePaper) {
   }
 }
 
+TEST(HoverEnvelope, GridOnlyWhenAsked) {
+  const Airframe af = load_airframe(test::geometry("oct_rot"));
+  EnvelopeOptions opt;
+  opt.progress = false;
+  opt.exact_worst_case = false;
+  opt.paper_grid = false;
+  opt.sphere_points = 500;
+  EXPECT_EQ(x2_range(af, opt).source, "grid:sphere:500");
+}
+
 TEST(HoverEnvelope, SphereOnlyAgreesWithTheGrid) {
   const Airframe af = load_airframe(test::geometry("momav"));
   EnvelopeOptions opt;
@@ -38,7 +48,7 @@ TEST(HoverEnvelope, SphereOnlyAgreesWithTheGrid) {
   opt.paper_grid = false;
   opt.sphere_points = 3000;
   const X2Range r = x2_range(af, opt);
-  EXPECT_EQ(r.source, "grid:sphere:3000");
+  EXPECT_NE(r.source.find("grid:sphere:3000"), std::string::npos) << r.source;
   EXPECT_NEAR(r.min, 2.0 / 3.0, 0.01);
   EXPECT_NEAR(r.max, 0.816, 0.01);
 }

@@ -29,7 +29,7 @@ TEST(SizeCommand, PaperDroneJson) {
   EXPECT_GT(j["hover_power_W"].get<double>(), 0);
   EXPECT_NEAR(j["flight_time_min"].get<double>(), 11.0, 0.15 * 11.0);
   EXPECT_TRUE(j["motor_ok"].get<bool>());
-  EXPECT_EQ(j["x2_source"].get<std::string>().rfind("grid:", 0), 0u);
+  EXPECT_THAT(j["x2_source"].get<std::string>(), HasSubstr("grid:paper+sphere:2000"));
   EXPECT_EQ(j["slipring_current_kind"], "phase");
 }
 
