@@ -85,6 +85,20 @@ TEST(MotorFit, PaperAfterEscPhaseCurrentAt80Percent) {
   EXPECT_NEAR(m.current(m.thrust(0.8)) / 0.8, 27.2, 0.03 * 27.2);
 }
 
+// ... versus 22.8 A direct current before the ESC. That run's 80 % step is the
+// one where the motor broke (not fitted), so the run without rings (relative
+// efficiency ~1 to the before-ESC placement) stands in for it.
+TEST(MotorFit, PaperBeforeEscDirectCurrentAt80Percent) {
+  MOMAV_REQUIRE_SHARED(ref);
+  MotorFitOptions opt;
+  opt.voltage_V = 23.1;
+  const MotorModel before = motor_from_file(ref + "/thrust-stand/slipring-before-esc.csv", opt);
+  EXPECT_LT(before.throttle_range().max, 0.8 - 1e-9);
+  EXPECT_THROW(before.thrust(0.8), MotorRangeError);
+  const MotorModel none = motor_from_file(ref + "/thrust-stand/no-slipring.csv", opt);
+  EXPECT_NEAR(none.current(none.thrust(0.8)), 22.8, 0.05 * 22.8);
+}
+
 TEST(MotorFit, PaperMotorFileMatchesAFreshFit) {
   MOMAV_REQUIRE_SHARED(ref);
   MotorFitOptions opt;
