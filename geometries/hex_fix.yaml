@@ -1,6 +1,7 @@
 # Planar hexagon with alternately +-30 degree tilted arms
-# Source: ../shared/reference/paper-configurations.md (paper Figs. 2-3). Vectors are
-# normalized on loading; X1 and X2 do not depend on scale.
+# Source: ../shared/reference/paper-configurations.md (paper Figs. 2-3). As there,
+# every vector is a unit vector: positions are the reference's values normalized
+# (X1 and X2 do not depend on scale); directions are normalized again on loading.
 name: hex_fix
 description: "Planar hexagon with alternately +-30 degree tilted arms"
 arms:

@@ -1,22 +1,23 @@
 # ODAR-like fixed-tilt octorotor
-# Source: ../shared/reference/paper-configurations.md (paper Figs. 2-3). Vectors are
-# normalized on loading; X1 and X2 do not depend on scale.
+# Source: ../shared/reference/paper-configurations.md (paper Figs. 2-3). As there,
+# every vector is a unit vector: positions are the reference's values normalized
+# (X1 and X2 do not depend on scale); directions are normalized again on loading.
 name: odar_fix
 description: "ODAR-like fixed-tilt octorotor"
 arms:
-  - position_m: [0.4, -0.17, 0.17]
-    thrust_direction: [0.68, 0.25, 0.68]
-  - position_m: [0.4, 0.17, 0.17]
-    thrust_direction: [0.68, 0.25, -0.68]
-  - position_m: [0.4, -0.17, -0.17]
-    thrust_direction: [0.68, -0.25, 0.68]
-  - position_m: [0.4, 0.17, -0.17]
-    thrust_direction: [0.68, -0.25, -0.68]
-  - position_m: [-0.4, -0.17, 0.17]
-    thrust_direction: [-0.68, 0.25, 0.68]
-  - position_m: [-0.4, 0.17, 0.17]
-    thrust_direction: [-0.68, 0.25, -0.68]
-  - position_m: [-0.4, -0.17, -0.17]
-    thrust_direction: [-0.68, -0.25, 0.68]
-  - position_m: [-0.4, 0.17, -0.17]
-    thrust_direction: [-0.68, -0.25, -0.68]
+  - position_m: [0.857099128711, -0.364267129702, 0.364267129702]
+    thrust_direction: [0.684359569124, 0.251602782766, 0.684359569124]
+  - position_m: [0.857099128711, 0.364267129702, 0.364267129702]
+    thrust_direction: [0.684359569124, 0.251602782766, -0.684359569124]
+  - position_m: [0.857099128711, -0.364267129702, -0.364267129702]
+    thrust_direction: [0.684359569124, -0.251602782766, 0.684359569124]
+  - position_m: [0.857099128711, 0.364267129702, -0.364267129702]
+    thrust_direction: [0.684359569124, -0.251602782766, -0.684359569124]
+  - position_m: [-0.857099128711, -0.364267129702, 0.364267129702]
+    thrust_direction: [-0.684359569124, 0.251602782766, 0.684359569124]
+  - position_m: [-0.857099128711, 0.364267129702, 0.364267129702]
+    thrust_direction: [-0.684359569124, 0.251602782766, -0.684359569124]
+  - position_m: [-0.857099128711, -0.364267129702, -0.364267129702]
+    thrust_direction: [-0.684359569124, -0.251602782766, 0.684359569124]
+  - position_m: [-0.857099128711, 0.364267129702, -0.364267129702]
+    thrust_direction: [-0.684359569124, -0.251602782766, -0.684359569124]

@@ -45,7 +45,8 @@ std::string summary_table(const std::vector<EfficiencySummary>& list, const Orie
   for (const auto& s : list) {
     const std::string feas = fmt::format("{:.1f}%", 100.0 * double(s.feasible) / double(std::max<std::size_t>(1, s.orientations)));
     if (!s.any_feasible()) {
-      out += fmt::format("{:<12} {:>9}  (no feasible orientation)\n", s.name, feas);
+      out += fmt::format("{:<12} {:>9}  (no feasible orientation: {} infeasible, {} solver failures)\n", s.name, feas,
+                         s.infeasible, s.failed);
       continue;
     }
     auto at = [&](std::size_t k) {

@@ -36,8 +36,15 @@ Eigen::Vector3d read_vec3(const Ctx& c, const YAML::Node& node, const std::strin
 
 Eigen::Vector3d read_direction(const Ctx& c, const YAML::Node& node, const std::string& field) {
   Eigen::Vector3d v = read_vec3(c, node, field);
-  if (v.norm() < 1e-9) throw InputError(c.file, field, "zero vector");
-  return v.normalized();
+  if (v.cwiseAbs().maxCoeff() == 0.0) throw InputError(c.file, field, "zero vector");
+  v = v.stableNormalized();
+  if (!v.allFinite()) throw InputError(c.file, field, "cannot be normalized");
+  return v;
+}
+
+std::string read_string(const Ctx& c, const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) throw InputError(c.file, field, "expected a text value");
+  return node.as<std::string>();
 }
 
 double read_number(const Ctx& c, const YAML::Node& node, const std::string& field) {
@@ -60,6 +67,7 @@ double read_positive(const Ctx& c, const YAML::Node& node, const std::string& fi
 void check_keys(const Ctx& c, const YAML::Node& map, const std::set<std::string>& allowed,
                 const std::string& where) {
   for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) throw InputError(c.file, where, "a key is not a plain name");
     const std::string key = kv.first.as<std::string>();
     if (!allowed.count(key))
       throw InputError(c.file, where.empty() ? key : where + "." + key, "unknown field");
@@ -136,8 +144,8 @@ Airframe parse_airframe(const std::string& text, const std::string& origin) {
   Airframe a;
   a.source_file = origin;
   a.name = std::filesystem::path(origin).stem().string();
-  if (root["name"]) a.title = root["name"].as<std::string>();
-  if (root["description"]) a.description = root["description"].as<std::string>();
+  if (root["name"]) a.title = read_string(c, root["name"], "name");
+  if (root["description"]) a.description = read_string(c, root["description"], "description");
   if (root["mass_kg"]) a.mass_kg = read_positive(c, root["mass_kg"], "mass_kg");
   if (root["inertia_kg_m2"]) {
     Eigen::Vector3d I = read_vec3(c, root["inertia_kg_m2"], "inertia_kg_m2");
@@ -159,6 +167,8 @@ Airframe parse_airframe(const std::string& text, const std::string& origin) {
   if (!root["arms"]) throw InputError(origin, "arms", "missing");
   const YAML::Node arms = root["arms"];
   if (!arms.IsSequence()) throw InputError(origin, "arms", "expected a list of arms");
+  if (arms.size() > std::size_t(kMaxArms))
+    throw InputError(origin, "arms", fmt::format("{} arms, at most {} supported", arms.size(), kMaxArms));
   for (std::size_t i = 0; i < arms.size(); ++i) a.arms.push_back(read_arm(c, arms[i], int(i), default_max));
   if (a.motor.has_torque())
     for (int i = 0; i < a.arm_count(); ++i)
@@ -169,6 +179,7 @@ Airframe parse_airframe(const std::string& text, const std::string& origin) {
 }
 
 Airframe load_airframe(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path, "", "is a directory, not an airframe file");
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open airframe file");
   std::stringstream ss;

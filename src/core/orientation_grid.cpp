@@ -55,10 +55,11 @@ OrientationGrid make_grid(const std::string& spec) {
     const double v = std::strtod(num.c_str(), &end);
     if (num.empty() || *end != '\0' || !std::isfinite(v)) throw bad("expected a number after ':'");
     if (sphere) {
-      if (v < 1 || v > 1e7 || v != std::floor(v)) throw bad("N must be an integer in 1..10000000");
+      if (v < 1 || v > 4e6 || v != std::floor(v)) throw bad("N must be an integer in 1..4000000");
       g = sphere_grid(int(v));
     } else {
-      if (!(v > 0) || v > 180) throw bad("step must be in (0, 180] degrees");
+      // At most 3601 x 3601 orientations (0.1 degree): larger grids are a typo, not a study.
+      if (!(v >= 0.1) || v > 180) throw bad("step must be in [0.1, 180] degrees");
       const double n = 360.0 / v;
       if (std::abs(n - std::round(n)) > 1e-9) throw bad("step must divide 360 degrees");
       g = roll_pitch_grid(v);

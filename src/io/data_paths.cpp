@@ -14,8 +14,10 @@ std::string source_dir() {
 
 std::string resolve_data_file(const std::string& arg, const std::string& subdir, const std::string& ext) {
   namespace fs = std::filesystem;
-  if (fs::exists(arg)) return arg;
-  if (arg.find('/') != std::string::npos) return arg;  // a path: let the loader report it missing
+  // A path (has a '/' or the extension) is used as given; the loader reports it if missing.
+  if (arg.find('/') != std::string::npos || fs::path(arg).extension() == ext) {
+    if (fs::exists(arg) || arg.find('/') != std::string::npos) return arg;
+  }
   const std::string file = (fs::path(arg).extension() == ext) ? arg : arg + ext;
   for (const std::string& base : {std::string("."), source_dir()}) {
     const fs::path p = fs::path(base) / subdir / file;

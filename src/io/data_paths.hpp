@@ -1,8 +1,8 @@
 #pragma once
-// Locating the project's data files (geometries/, configs/): a path that
-// exists is used as given; a bare name such as "oct_rot" is looked up as
-// <subdir>/<name><ext> under the current directory, then under the source
-// tree the binary was built from.
+// Locating the project's data files (geometries/, configs/): an argument with
+// a '/' or the extension is a path, used as given; a bare name such as
+// "oct_rot" is looked up as <subdir>/<name><ext> under the current directory,
+// then under the source tree the binary was built from.
 #include <string>
 
 namespace momav::io {

@@ -81,7 +81,7 @@ TEST(Efficiency, PaperTextFigures) {
   EXPECT_LE(efficiency_metrics(r.thrust, 1.0).X2, s.X2.min + 1e-3);
 }
 
-TEST(Efficiency, YawDoesNotMatterAndMapsAreSymmetric) {
+TEST(Efficiency, FlippingGravityGivesTheSameMetrics) {
   // X(g) = X(-g): the least-norm allocation is linear in the target, so
   // flipping gravity flips every force. Compare points (roll, pitch) and
   // (roll + 180, -pitch), which have opposite up vectors.
@@ -98,6 +98,31 @@ TEST(Efficiency, YawDoesNotMatterAndMapsAreSymmetric) {
       EXPECT_NEAR(map.points[i * n + j].X1, map.points[i2 * n + j2].X1, 1e-9);
       EXPECT_NEAR(map.points[i * n + j].X2, map.points[i2 * n + j2].X2, 1e-9);
     }
+}
+
+TEST(Efficiency, FixedTiltConfigurationsMatchAnIndependentComputation) {
+  // Reference values from a separate program written by a reviewer straight
+  // from paper-configurations.md: vectors rotated into the world frame with a
+  // hand-written R = Rz Ry Rx, minimum-norm solve by SVD, signed thrusts, the
+  // paper grid. (The paper's Fig. 3 shows these maps; it prints no table.)
+  struct Ref {
+    const char* name;
+    double X1min, X1max, X2min, X2max;
+  } refs[] = {
+      {"oct_fix", 0.6324884, 0.8164384, 0.3333120, 0.4672568},
+      {"cub_fix", 0.5773503, 0.8115529, 0.3333337, 0.5773503},
+      {"odar_fix", 0.2516028, 0.9513718, 0.2232650, 0.6843596},
+      {"o7p_fix", 0.4654784, 0.8169075, 0.2057009, 0.5599822},
+      {"hex_fix", 0.3711563, 1.0000000, 0.2401926, 0.8660254},
+  };
+  const OrientationGrid grid = make_grid("paper");
+  for (const auto& r : refs) {
+    const EfficiencySummary s = summarize(compute_efficiency(load_airframe(test::geometry(r.name)), grid, quiet()));
+    EXPECT_NEAR(s.X1.min, r.X1min, 2e-7) << r.name;
+    EXPECT_NEAR(s.X1.max, r.X1max, 2e-7) << r.name;
+    EXPECT_NEAR(s.X2.min, r.X2min, 2e-7) << r.name;
+    EXPECT_NEAR(s.X2.max, r.X2max, 2e-7) << r.name;
+  }
 }
 
 TEST(Efficiency, IpoptAndClosedFormMapsAgree) {
@@ -132,10 +157,10 @@ TEST(Efficiency, UnidirectionalReportsInfeasibleOrientations) {
   EXPECT_EQ(s.failed, 0u);
   for (const auto& p : map.points)
     if (p.status == HoverStatus::Optimal) EXPECT_GE(p.thrust.minCoeff(), -1e-9);
-  // The stricter problem can only lower X2 and X1 where feasible.
+  // The stricter problem can only raise the optimal sum of squared thrusts.
   const EfficiencyMap free = compute_efficiency(af, make_grid("sphere:100"), quiet());
   for (std::size_t k = 0; k < map.points.size(); ++k)
     if (map.points[k].status == HoverStatus::Optimal) {
-      EXPECT_LE(map.points[k].X1, free.points[k].X1 + 1e-9);
+      EXPECT_GE(map.points[k].thrust.squaredNorm(), free.points[k].thrust.squaredNorm() - 1e-9);
     }
 }

@@ -67,6 +67,51 @@ TEST(Airframe, ShippedFilesLoad) {
   EXPECT_EQ(load_airframe(test::geometry("o7p_fix")).arm_count(), 7);
 }
 
+TEST(Airframe, PaperVectorsMatchTheReferenceFormulas) {
+  // Rebuilt here from the formulas of paper-configurations.md, not from the files.
+  auto dir = [](const Airframe& a, int i) { return a.arms[i].thrust_direction; };
+  const double a = 0.5 + 1 / std::sqrt(12.0), b = 0.5 - 1 / std::sqrt(12.0), c = 1 / std::sqrt(3.0);
+  const double cub_n[8][3] = {{-a, b, c}, {b, a, -c}, {-b, -a, -c}, {a, -b, c},
+                              {a, -b, c}, {-b, -a, -c}, {b, a, -c}, {-a, b, c}};
+  const double cub_p[8][3] = {{1, 1, 1},  {-1, 1, 1},  {1, -1, 1},  {-1, -1, 1},
+                              {1, 1, -1}, {-1, 1, -1}, {1, -1, -1}, {-1, -1, -1}};
+  const Airframe cub = load_airframe(test::geometry("cub_fix"));
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_LT((dir(cub, i) - Eigen::Vector3d(cub_n[i][0], cub_n[i][1], cub_n[i][2]).normalized()).norm(), 1e-9) << i;
+    EXPECT_LT((cub.arms[i].position_m.normalized() - Eigen::Vector3d(cub_p[i][0], cub_p[i][1], cub_p[i][2]).normalized()).norm(), 1e-9);
+  }
+  const Airframe o7 = load_airframe(test::geometry("o7p_fix"));
+  for (int k = 0; k < 7; ++k) {
+    const double t = 2 * 3.14159265358979323846 * k / 7;  // counter-clockwise from +x
+    EXPECT_LT((o7.arms[k].position_m.normalized() - Eigen::Vector3d(std::cos(t), std::sin(t), 0)).norm(), 1e-9) << k;
+  }
+  EXPECT_LT((dir(o7, 6) - Eigen::Vector3d(0.10, -0.07, -0.99).normalized()).norm(), 1e-9);
+  const Airframe hex = load_airframe(test::geometry("hex_fix"));
+  for (int k = 0; k < 6; ++k) {
+    const double t = 3.14159265358979323846 * k / 3, phi = (k % 2 == 0 ? 30.0 : -30.0) * 3.14159265358979323846 / 180;
+    const Eigen::Vector3d radial(std::cos(t), std::sin(t), 0);
+    const Eigen::Vector3d n = Eigen::AngleAxisd(phi, radial) * Eigen::Vector3d::UnitZ();
+    EXPECT_LT((dir(hex, k) - n).norm(), 1e-9) << k;
+    EXPECT_LT((hex.arms[k].position_m - radial).norm(), 1e-9) << k;
+  }
+  const Airframe oct = load_airframe(test::geometry("oct_fix"));
+  const double oct_n[6][3] = {{0, -1, 0}, {std::sqrt(1.0 / 12), 0.5, std::sqrt(2.0 / 3)}, {std::sqrt(0.75), 0.5, 0},
+                              {-std::sqrt(1.0 / 3), 0, std::sqrt(2.0 / 3)}, {-std::sqrt(0.75), 0.5, 0},
+                              {std::sqrt(1.0 / 12), -0.5, std::sqrt(2.0 / 3)}};
+  const double oct_p[6][3] = {{0.1543, 0.0000, 0.1091},  {0.0772, 0.1336, -0.1091}, {-0.0772, 0.1336, 0.1091},
+                              {-0.1543, 0.0000, -0.1091}, {-0.0772, -0.1336, 0.1091}, {0.0772, -0.1336, -0.1091}};
+  const Airframe octr = load_airframe(test::geometry("oct_rot"));
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_LT((dir(oct, i) - Eigen::Vector3d(oct_n[i][0], oct_n[i][1], oct_n[i][2]).normalized()).norm(), 1e-9) << i;
+    const Eigen::Vector3d p = Eigen::Vector3d(oct_p[i][0], oct_p[i][1], oct_p[i][2]).normalized();
+    EXPECT_LT((oct.arms[i].position_m - p).norm(), 1e-9) << i;
+    EXPECT_LT((octr.arms[i].position_m - p).norm(), 1e-9) << i;
+  }
+  const Airframe odar = load_airframe(test::geometry("odar_fix"));
+  EXPECT_LT((dir(odar, 5) - Eigen::Vector3d(-0.68, 0.25, -0.68).normalized()).norm(), 1e-9);
+  EXPECT_LT((odar.arms[5].position_m - Eigen::Vector3d(-0.40, 0.17, 0.17).normalized()).norm(), 1e-9);
+}
+
 TEST(Airframe, MomavMatchesReference) {
   const Airframe a = load_airframe(test::geometry("momav"));
   ASSERT_EQ(a.arm_count(), 6);
@@ -80,6 +125,15 @@ TEST(Airframe, MomavMatchesReference) {
     EXPECT_EQ(a.arms[i].kind, ArmKind::Rotating);
     // Metric: arm length of the real drone is about 0.189 m.
     EXPECT_NEAR(a.arms[i].position_m.norm(), 0.189, 0.001);
+  }
+}
+
+TEST(Airframe, DirectoryIsNotAFile) {
+  try {
+    load_airframe(test::repo_dir() + "/geometries");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
   }
 }
 
@@ -121,6 +175,11 @@ TEST(Airframe, BadInputNamesFileAndField) {
   expect_error("motor:\n  torque_constant_Nm: 0.1\n  thrust_constant_N: 10\n" + rotating_hexagon(good0),
                "arms[0].spin", "missing");
   expect_error("arms: [\n", "", "YAML");
+  expect_error("name: [1, 2]\n" + rotating_hexagon(good0), "name", "text");
+  expect_error("description: {a: 1}\n" + rotating_hexagon(good0), "description", "text");
+  std::string many = "arms:\n";
+  for (int k = 0; k < 13; ++k) many += good0;
+  expect_error(many, "arms", "at most 12");
 }
 
 TEST(Airframe, NotFullyActuatedIsRejected) {

@@ -231,7 +231,9 @@ TEST(HoverProblem, MaxThrustOnRotatingArms) {
   const HoverProblem bounded(map, mid);
   r = bounded.solve(tilted);
   ASSERT_TRUE(r.ok()) << r.message;
-  EXPECT_TRUE(r.used_ipopt);
+  const HoverResult ip = bounded.solve(tilted, HoverSolver::Ipopt);  // whatever path Auto took, Ipopt agrees
+  ASSERT_TRUE(ip.ok()) << ip.message;
+  EXPECT_LT((r.w - ip.w).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_LE(r.thrust.maxCoeff(), mid.max_thrust(0) * (1 + 1e-7));
   EXPECT_LT((map.matrix() * r.w - tilted).norm(), 1e-7);
   EXPECT_GT(r.w.squaredNorm(), free.w.squaredNorm());  // the bound costs something

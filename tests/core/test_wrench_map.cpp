@@ -1,6 +1,7 @@
 // The actuator effectiveness against the paper's Eq. G written out by hand.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "core/airframe.hpp"
@@ -54,13 +55,18 @@ TEST(WrenchMap, DragTorqueOnlyWhenAskedFor) {
   EXPECT_FALSE(WrenchMap(oct, WrenchMap::Options{true}).drag_torque());
 }
 
-TEST(WrenchMap, FixedArmColumns) {
-  const Airframe af = load_airframe(test::geometry("oct_fix"));
+TEST(WrenchMap, FixedArmColumnsByHand) {
+  // hex_fix arm 0: r = (1, 0, 0), n = (0, -sin 30, cos 30); r x n worked out
+  // by hand: (0*cos30 - 0*(-sin30), 0*0 - 1*cos30, 1*(-sin30) - 0*0).
+  const Airframe af = load_airframe(test::geometry("hex_fix"));
   const WrenchMap map(af, WrenchMap::Options{false});
   ASSERT_EQ(map.dof(), 6);
-  for (int i = 0; i < 6; ++i) {
-    const Arm& arm = af.arms[i];
-    EXPECT_LT((map.matrix().col(i).head<3>() - arm.thrust_direction).norm(), 1e-15);
-    EXPECT_LT((map.matrix().col(i).tail<3>() - arm.position_m.cross(arm.thrust_direction)).norm(), 1e-15);
-  }
+  const double c = std::sqrt(3.0) / 2;
+  Eigen::Matrix<double, 6, 1> expected;
+  expected << 0, -0.5, c, 0, -c, -0.5;
+  EXPECT_LT((map.matrix().col(0) - expected).norm(), 1e-12);
+  // Arm 3 at (-1, 0, 0), tilted -30 deg about its radial axis (-1, 0, 0):
+  // n = (0, -0.5, c) again (both the axis and the angle flip), r x n = (0, c, 0.5).
+  expected << 0, -0.5, c, 0, c, 0.5;
+  EXPECT_LT((map.matrix().col(3) - expected).norm(), 1e-12);
 }
