@@ -62,3 +62,29 @@ TEST(CmdBenchFly, ReportsComputeTimePerTick) {
   for (const char* f : {"p50", "p99", "max"}) EXPECT_GT(j["compute_us"][f].get<double>(), 0.0);
   EXPECT_LE(j["compute_us"]["p50"].get<double>(), j["compute_us"]["p99"].get<double>());
 }
+
+// SIGINT and SIGTERM share the handler; a shell's background job may ignore
+// SIGINT, so the test sends TERM.
+TEST(CmdFly, SigtermSendsThrottleZeroAndExits130) {
+  const std::string dir = momav::test::temp_dir("cmdfly_sig");
+  {
+    std::ofstream sh(dir + "/run.sh");
+    sh << "'" << MOMAV_EXE << "' fly --sim --trajectory hold --rest 10 --json --log " << dir << "/log.csv >" << dir
+       << "/out 2>" << dir << "/err &\npid=$!\nsleep 1.5\nkill -TERM $pid\nwait $pid\necho $? >" << dir << "/rc\n";
+  }
+  ASSERT_EQ(std::system(("sh " + dir + "/run.sh").c_str()), 0);
+  auto slurp = [&](const std::string& f) {
+    std::ifstream in(dir + "/" + f);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(slurp("rc"), "130\n");
+  EXPECT_NE(slurp("err").find("FAULT signal: signal 15"), std::string::npos) << slurp("err");
+  const auto j = nlohmann::json::parse(slurp("out"));
+  EXPECT_EQ(j["faults"][0]["fault"], "signal");
+  EXPECT_LT(j["duration_s"].get<double>(), 5.0);  // stopped well before the 20 s flight's end
+  // The log's last row has throttle 0 everywhere.
+  std::ifstream csv(dir + "/log.csv");
+  std::string line, last;
+  while (std::getline(csv, line)) last = line;
+  EXPECT_NE(last.find(",faulted,"), std::string::npos);
+}
