@@ -26,7 +26,7 @@ HoverLimits efficiency_limits(const Airframe& af, const EfficiencyOptions& opt) 
 
 EfficiencyMap compute_efficiency(const Airframe& af, const OrientationGrid& grid, const EfficiencyOptions& opt) {
   const WrenchMap wmap(af, WrenchMap::Options{opt.drag_torque});
-  const HoverProblem problem(wmap, efficiency_limits(af, opt));
+  const HoverProblem problem(wmap, efficiency_limits(af, opt), opt.objective);
   EfficiencyMap out;
   out.name = af.name;
   out.grid = grid;

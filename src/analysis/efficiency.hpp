@@ -11,6 +11,8 @@ namespace momav {
 
 struct EfficiencyOptions {
   HoverSolver solver = HoverSolver::Auto;
+  // least-squares (paper) or min-max allocation (analysis/feasibility.md)
+  HoverObjective objective = HoverObjective::LeastSquares;
   bool unidirectional = false;  // fixed-tilt thrust >= 0
   double max_thrust_N = 0;      // per-motor limit, 0 = none (needs mass_kg)
   double mass_kg = 0;           // needed with max_thrust_N

@@ -22,6 +22,7 @@ struct Args {
   std::vector<std::string> geometries;
   std::string grid = "paper";
   std::string solver = "auto";
+  std::string objective = "least-squares";
   std::string out = "results";
   bool unidirectional = false;
   double max_thrust = 0;
@@ -44,6 +45,9 @@ void run(const Args& a) {
   const OrientationGrid grid = make_grid(a.grid);
   EfficiencyOptions opt;
   opt.solver = parse_solver(a.solver);
+  if (a.objective == "minmax") opt.objective = HoverObjective::MinMax;
+  else if (a.objective != "least-squares")
+    throw InputError("", "--objective", "expected least-squares or minmax, got '" + a.objective + "'");
   opt.unidirectional = a.unidirectional;
   if (a.max_thrust != 0) opt.max_thrust_N = require_positive(a.max_thrust, "--max-thrust");
   if (a.mass != 0) opt.mass_kg = require_positive(a.mass, "--mass");
@@ -103,6 +107,8 @@ void setup(CLI::App& parent) {
   c->add_option("geometry", args->geometries, "airframe files (or names in geometries/)")->required();
   c->add_option("--grid", args->grid, "paper | paper:STEP_DEG | sphere:N")->capture_default_str();
   c->add_option("--solver", args->solver, "auto (closed form where no bound is active, else Ipopt) | closed-form | ipopt")
+      ->capture_default_str();
+  c->add_option("--objective", args->objective, "least-squares (paper) | minmax (minimize the largest thrust)")
       ->capture_default_str();
   c->add_option("--out", args->out, "directory for the CSV maps")->capture_default_str();
   c->add_flag("--unidirectional", args->unidirectional, "fixed-tilt propellers push only (thrust >= 0)");

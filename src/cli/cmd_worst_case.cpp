@@ -1,0 +1,86 @@
+// momav worst-case GEOMETRY --metric X1|X2: the exact worst orientation
+// (global minimum over all gravity directions, analysis/worst_case.hpp).
+#include <fmt/format.h>
+#include <iostream>
+
+#include "analysis/worst_case.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/common.hpp"
+#include "core/airframe.hpp"
+#include "io/data_paths.hpp"
+#include "io/errors.hpp"
+
+namespace momav::cli {
+namespace {
+
+struct Args {
+  std::vector<std::string> geometries;
+  std::string metric = "X2";
+  std::string objective = "least-squares";
+  std::string solver = "auto";
+  std::string seed_grid = "paper";
+  int direct_evaluations = 4000;
+  bool json = false;
+};
+
+void run(const Args& a) {
+  WorstCaseOptions opt;
+  if (a.metric == "X1" || a.metric == "x1") opt.metric = WorstMetric::X1;
+  else if (a.metric == "X2" || a.metric == "x2") opt.metric = WorstMetric::X2;
+  else throw InputError("", "--metric", "expected X1 or X2, got '" + a.metric + "'");
+  if (a.objective == "least-squares") opt.objective = HoverObjective::LeastSquares;
+  else if (a.objective == "minmax") opt.objective = HoverObjective::MinMax;
+  else throw InputError("", "--objective", "expected least-squares or minmax, got '" + a.objective + "'");
+  if (a.solver == "auto") opt.solver = HoverSolver::Auto;
+  else if (a.solver == "ipopt") opt.solver = HoverSolver::Ipopt;
+  else throw InputError("", "--solver", "expected auto or ipopt, got '" + a.solver + "'");
+  if (a.direct_evaluations < 10 || a.direct_evaluations > 10000000)
+    throw InputError("", "--direct-evaluations", "must be from 10 to 1e7");
+  opt.seed_grid = a.seed_grid;
+  opt.direct_evaluations = a.direct_evaluations;
+  std::vector<Airframe> frames;
+  for (const auto& g : a.geometries) frames.push_back(load_airframe(io::resolve_data_file(g, "geometries", ".yaml")));
+  nlohmann::json arr = nlohmann::json::array();
+  for (const auto& af : frames) {
+    const WorstCaseResult r = find_worst_case(af, opt);
+    const Eigen::Vector3d g = -r.up_body;
+    if (a.json) {
+      arr.push_back({{"name", af.name},
+                     {"file", af.source_file},
+                     {"metric", a.metric == "x1" ? "X1" : a.metric == "x2" ? "X2" : a.metric},
+                     {"objective", a.objective},
+                     {"min", r.min},
+                     {"roll_deg", r.roll_deg},
+                     {"pitch_deg", r.pitch_deg},
+                     {"gravity_body", {g.x(), g.y(), g.z()}},
+                     {"evaluations", r.evaluations},
+                     {"seed_grid", opt.seed_grid},
+                     {"grid_min", r.grid_min},
+                     {"failures", r.failures}});
+    } else {
+      std::cout << fmt::format("{}: {} min {:.9f} at (roll, pitch) = ({:.4f}, {:.4f}) deg, gravity_body ({:.6f}, "
+                               "{:.6f}, {:.6f}); grid {} min {:.9f}; {} evaluations\n",
+                               af.name, a.metric, r.min, r.roll_deg, r.pitch_deg, g.x(), g.y(), g.z(), opt.seed_grid,
+                               r.grid_min, r.evaluations);
+    }
+  }
+  if (a.json) print_json(arr.size() == 1 ? arr[0] : arr);
+}
+
+void setup(CLI::App& parent) {
+  auto args = std::make_shared<Args>();
+  CLI::App* c = parent.add_subcommand("worst-case", "exact worst orientation for X1 or X2 (global search, NLopt)");
+  c->add_option("geometry", args->geometries, "airframe files (or names in geometries/)")->required();
+  c->add_option("--metric", args->metric, "X1 | X2")->capture_default_str();
+  c->add_option("--objective", args->objective, "least-squares (paper) | minmax")->capture_default_str();
+  c->add_option("--solver", args->solver, "auto | ipopt (min-max objective)")->capture_default_str();
+  c->add_option("--seed-grid", args->seed_grid, "grid evaluated first (the result is never worse)")
+      ->capture_default_str();
+  c->add_option("--direct-evaluations", args->direct_evaluations, "DIRECT-L budget")->capture_default_str();
+  c->add_flag("--json", args->json, "print the result as JSON on stdout (an array for several geometries)");
+  c->callback([args] { run(*args); });
+}
+
+}  // namespace
+MOMAV_COMMAND("", setup);
+}  // namespace momav::cli
