@@ -21,6 +21,7 @@ struct Args {
   std::vector<double> rates{250.0, 1000.0};
   std::vector<std::string> allocators{"sqp", "sqp-paper", "pinv"};
   std::string trajectory = "orientation-sweep";
+  int repeat = 3;
   bool json = false;
 };
 
@@ -79,11 +80,18 @@ void run(const Args& a) {
   for (double rate : a.rates) {
     for (auto& al : allocs) {
       opt.rate_hz = rate;
-      const AllocatorSweepReport r = run_allocator_sweep(*al, af, opt);
+      // Everything but the timing is deterministic; the timing on a shared
+      // machine is not (preemption): keep the repetition with the lowest p99.
+      AllocatorSweepReport r = run_allocator_sweep(*al, af, opt);
+      for (int k = 1; k < a.repeat; ++k) {
+        const AllocatorSweepReport again = run_allocator_sweep(*al, af, opt);
+        if (again.solve_p99_us < r.solve_p99_us) r = again;
+      }
       if (a.json) {
         nlohmann::json j = report_json(r);
         j["geometry"] = af.source_file;
         j["trajectory"] = a.trajectory;
+        j["repeat"] = a.repeat;
         out.push_back(j);
       } else {
         std::cout << fmt::format("{:<10} {:>6.0f} {:>8.2f} {:>8.2f} {:>8.1f} {:>6.2f} {:>5} {:>7} {:>9} {:>10.2f} {:>8} {:>10.2e}\n",
@@ -107,6 +115,9 @@ void setup(CLI::App& parent) {
       ->capture_default_str();
   c->add_option("--trajectory", args->trajectory, "orientation-sweep | position-sweep | roll-revolutions")
       ->capture_default_str();
+  c->add_option("--repeat", args->repeat, "sweeps per allocator and rate; the timing of the one with the lowest p99 is shown")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   c->add_flag("--json", args->json, "print the results as JSON on stdout");
   c->callback([args] { run(*args); });
 }
