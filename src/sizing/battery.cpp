@@ -12,7 +12,8 @@
 
 namespace momav::sizing {
 
-Battery parse_battery(const std::string& text, const std::string& origin) {
+namespace {
+Battery parse_battery_unchecked(const std::string& text, const std::string& origin) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -53,6 +54,15 @@ Battery parse_battery(const std::string& text, const std::string& origin) {
   b.usable_fraction = number("usable_fraction", false, 0.8);
   if (b.usable_fraction > 1) throw InputError(origin, "usable_fraction", "must be <= 1");
   return b;
+}
+}  // namespace
+
+Battery parse_battery(const std::string& text, const std::string& origin) {
+  try {
+    return parse_battery_unchecked(text, origin);
+  } catch (const YAML::Exception& e) {
+    throw InputError(origin, "", std::string("unexpected YAML structure: ") + e.what());
+  }
 }
 
 Battery load_battery(const std::string& path) {

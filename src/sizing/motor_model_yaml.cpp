@@ -35,7 +35,8 @@ std::vector<double> numbers(const std::string& file, const YAML::Node& n, const 
 
 }  // namespace
 
-MotorModel parse_motor_model(const std::string& text, const std::string& origin) {
+namespace {
+MotorModel parse_motor_model_unchecked(const std::string& text, const std::string& origin) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -95,6 +96,15 @@ MotorModel parse_motor_model(const std::string& text, const std::string& origin)
     if (r["current_A"]) m.fit_rms_current_A = number(origin, r["current_A"], "fit_rms.current_A");
   }
   return m;
+}
+}  // namespace
+
+MotorModel parse_motor_model(const std::string& text, const std::string& origin) {
+  try {
+    return parse_motor_model_unchecked(text, origin);
+  } catch (const YAML::Exception& e) {
+    throw InputError(origin, "", std::string("unexpected YAML structure: ") + e.what());
+  }
 }
 
 MotorModel load_motor_model(const std::string& path) {

@@ -31,6 +31,7 @@ TEST(Battery, BadFilesNameTheField) {
   EXPECT_THAT(err("cells_series: 6\ncapacity_mAh: -1\n"), ::testing::HasSubstr("capacity_mAh"));
   EXPECT_THAT(err("cells_series: 6\ncapacity_mAh: 2800\nusable_fraction: 1.5\n"), ::testing::HasSubstr("usable"));
   EXPECT_THAT(err("cells_series: 6\ncapacity_mAh: 2800\nvolts: 3\n"), ::testing::HasSubstr("volts"));
+  EXPECT_THAT(err("name: [1, 2]\ncells_series: 6\ncapacity_mAh: 2800\n"), ::testing::HasSubstr("bat.yaml"));
 }
 
 TEST(Battery, ShippedPaperBatteryLoads) {

@@ -113,6 +113,7 @@ TEST(MotorModelYaml, BadFilesNameTheField) {
   EXPECT_THAT(err("voltage_V: 23\n" + table + "slipring_relative_efficiency: {after_esc: -1}\n"),
               ::testing::HasSubstr("after_esc"));
   EXPECT_THAT(err("[1, 2"), ::testing::HasSubstr("YAML"));
+  EXPECT_THAT(err("name: {a: 1}\nvoltage_V: 23\n" + table), ::testing::HasSubstr("bad.yaml"));
   EXPECT_THROW(load_motor_model("/nonexistent.yaml"), InputError);
 }
 
