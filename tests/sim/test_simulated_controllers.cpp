@@ -95,7 +95,7 @@ TEST(MomavPlant, HoverThrottlesHoldTheDroneStill) {
   hw::MomavLink link(plant.bus(), hwconfig());
   const double u = 2.5 * 9.80665 / (6 * 0.57735 * 13.0);
   const hw::ArmArray uu{u, u, u, u, u, u};
-  Eigen::Vector3d v_half;
+  Eigen::Vector3d v_half = Eigen::Vector3d::Zero();
   for (int k = 0; k < 250; ++k) {
     link.write_throttles(uu);
     plant.advance(0.004);
