@@ -29,6 +29,11 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   // Start hovering at the first set-point, arms at the pseudoinverse hover angles.
   sim::PlantOptions po = o.plant;
   if (!po.motor_file.empty()) po.motor_file = io::resolve_data_file(po.motor_file, "configs/motors", ".yaml");
+  {
+    // A whole number of physics steps per control period.
+    const double period = 1.0 / o.loop.rate_hz;
+    po.physics_step_s = period / std::ceil(period / po.physics_step_s - 1e-9);
+  }
   const Setpoint s0 = sp.at(0.0);
   po.initial.position_m = s0.position_m;
   po.initial.orientation = s0.orientation;

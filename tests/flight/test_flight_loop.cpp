@@ -244,3 +244,15 @@ TEST(FlightFailsafe, SignalSendsThrottleZeroAndEnds) {
   fl.expect_cut(Fault::Signal);
   EXPECT_NEAR(fl.f->log().rows().back().t_s, 0.5, 1e-6);  // ended on that tick
 }
+
+TEST(FlightLoop, RefusesToStartWhenAControllerDoesNotAnswerTheProbe) {
+  Flight fl;
+  fl.f->plant().bus().attach(0x12, nullptr);  // controller 0x12 missing
+  fl.f->run();
+  EXPECT_EQ(fl.f->loop().fault(), Fault::I2cFailure);
+  EXPECT_TRUE(fl.f->log().rows().empty());  // never ticked
+  ASSERT_GE(fl.f->log().events(), 1);
+  EXPECT_NE(std::string(fl.f->log().event_text(0)).find("0x12 did not answer the start-up probe"), std::string::npos)
+      << fl.f->log().event_text(0);
+  for (double u : fl.wire_throttles()) EXPECT_EQ(u, 0.0);
+}
