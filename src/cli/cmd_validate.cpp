@@ -1,6 +1,7 @@
 // momav validate GEOMETRY: does the flight allocator reach the analysis optimum?
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "cli/command_registry.hpp"
@@ -99,6 +100,11 @@ void run(const Args& a) {
   else if (a.start == "pinv") opt.start = ValidateStart::Pinv;
   else throw InputError("", "--start", "expected previous or pinv, got '" + a.start + "'");
   opt.progress = !a.quiet;
+  if (!a.csv.empty()) {
+    const std::filesystem::path dir = std::filesystem::path(a.csv).parent_path();
+    if (!dir.empty() && !std::filesystem::is_directory(dir))
+      throw InputError("", "--csv", "directory '" + dir.string() + "' does not exist");
+  }
   io::install_interrupt_handler();
 
   AllocatorSettings matched = settings;
