@@ -70,6 +70,25 @@ TEST(Sizing, PaperDroneEndToEnd) {
   EXPECT_GT(r.flight_time_min->max, r.flight_time_min->min);
 }
 
+// Two routes to the as-built drone's hover power: the ring-less motor with the
+// fitted after-ESC loss factor, and the motor measured with the rings in place.
+TEST(Sizing, SlipRingLossFactorAgreesWithTheRingRun) {
+  SizingInput in;
+  in.mass_kg = 2.4;
+  in.battery = paper_battery();
+  in.slipring = SlipRingPlacement::AfterEsc;
+  const SizingResult via_factor = size_airframe(momav_frame(), momav_envelope(), paper_motor(), in);
+  in.slipring_efficiency = 1.0;  // the loss is in the table
+  const SizingResult measured = size_airframe(
+      momav_frame(), momav_envelope(),
+      load_motor_model(test::repo_dir() + "/configs/motors/tmotor_f100_8331_rings_after_esc.yaml"), in);
+  ASSERT_TRUE(via_factor.hover_power_W && measured.hover_power_W);
+  EXPECT_NEAR(via_factor.hover_power_W->max, measured.hover_power_W->max, 0.02 * measured.hover_power_W->max);
+  EXPECT_NEAR(via_factor.hover_power_W->min, measured.hover_power_W->min, 0.02 * measured.hover_power_W->min);
+  // With the rings the same thrust needs more throttle.
+  EXPECT_GT(measured.hover_throttle->min, via_factor.hover_throttle->min);
+}
+
 // With power proportional to thrust, the hover power is c * sum |f_i| =
 // c m g / X1, so over orientations it spans c m g / X1max .. c m g / X1min
 // (paper: X1 in [0.82, 1.00] for the octahedron).
