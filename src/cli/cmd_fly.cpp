@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
@@ -29,6 +30,7 @@ struct Args {
   std::string trajectory = "orientation-sweep", setpoints, allocator = "sqp", log = "results/flight-log.csv";
   double rate = 250, duration = 0, min_battery = 21.0, stale_pose_ms = 100, rest = 2.0;
   std::string motor;
+  double pose_latency_ms = 0, pose_noise_mm = 0, pose_noise_deg = 0;
   std::string pose = "natnet", natnet_version = "4.1", natnet_group = "239.255.42.99", natnet_interface = "0.0.0.0";
   int natnet_port = 1511, rigid_body_id = 1, udp_port = 5005;
   bool natnet_y_up = false;
@@ -113,6 +115,14 @@ void run_sim(const Args& a) {
   o.fast = a.fast;
   o.max_duration_s = a.duration;
   o.plant.motor_file = a.motor;
+  if (a.pose_latency_ms < 0 || a.pose_noise_mm < 0 || a.pose_noise_deg < 0 || !std::isfinite(a.pose_latency_ms) ||
+      !std::isfinite(a.pose_noise_mm) || !std::isfinite(a.pose_noise_deg))
+    throw InputError("", "--pose-latency-ms/--pose-noise-*", "must be finite and >= 0");
+  o.pose.latency_ticks = int(std::lround(a.pose_latency_ms * 1e-3 * a.rate));
+  if (o.pose.latency_ticks > SimPoseSource::kMaxLatencyTicks)
+    throw InputError("", "--pose-latency-ms", fmt::format("at most {} control periods", SimPoseSource::kMaxLatencyTicks));
+  o.pose.noise_position_m = a.pose_noise_mm * 1e-3;
+  o.pose.noise_angle_rad = a.pose_noise_deg * M_PI / 180.0;
   SimFlight f(o, *sp);
   f.log().set_sink(print_line, nullptr);
   const auto w0 = std::chrono::steady_clock::now();
@@ -222,6 +232,9 @@ void setup(CLI::App& parent) {
   c->add_option("--motor", a->motor,
                 "simulation: fitted motor model (configs/motors/NAME.yaml) for the simulated motors; "
                 "default the airframe's linear constants");
+  c->add_option("--pose-latency-ms", a->pose_latency_ms, "simulation: motion-capture latency (whole control periods)");
+  c->add_option("--pose-noise-mm", a->pose_noise_mm, "simulation: motion-capture position noise, sigma per axis");
+  c->add_option("--pose-noise-deg", a->pose_noise_deg, "simulation: motion-capture orientation noise, sigma per axis");
   c->add_flag("--fast", a->fast, "simulation: run faster than real time (same fixed step)");
   c->add_option("--duration", a->duration, "stop after this many seconds (0: the trajectory's length)");
   c->add_option("--log", a->log, "CSV flight log")->capture_default_str();

@@ -1,5 +1,6 @@
 #include "flight/sim_flight.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -10,11 +11,30 @@
 
 namespace momav {
 
+SimPoseSource::SimPoseSource(const sim::MomavPlant& plant, SimPoseOptions o) : plant_(plant), o_(o), rng_(o.seed) {
+  o_.latency_ticks = std::clamp(o_.latency_ticks, 0, kMaxLatencyTicks);
+}
+
 bool SimPoseSource::poll(PoseSample& out) {
   if (frozen) return false;
-  out.position_m = plant_.state().position_m;
-  out.orientation = plant_.state().orientation;
-  out.sequence = ++seq_;
+  PoseSample now;
+  now.position_m = plant_.state().position_m;
+  now.orientation = plant_.state().orientation;
+  if (o_.noise_position_m > 0)
+    now.position_m += o_.noise_position_m * Eigen::Vector3d(normal_(rng_), normal_(rng_), normal_(rng_));
+  if (o_.noise_angle_rad > 0) {
+    const Eigen::Vector3d r = o_.noise_angle_rad * Eigen::Vector3d(normal_(rng_), normal_(rng_), normal_(rng_));
+    now.orientation = (Eigen::Quaterniond(Eigen::AngleAxisd(r.norm(), r.norm() > 0 ? Eigen::Vector3d(r.normalized())
+                                                                                      : Eigen::Vector3d::UnitX())) *
+                       now.orientation).normalized();
+  }
+  now.sequence = ++seq_;
+  // Delay line: hand out the sample of latency_ticks polls ago.
+  const int n = o_.latency_ticks + 1;
+  delay_[head_] = now;
+  head_ = (head_ + 1) % n;
+  if (filled_ < n) ++filled_;
+  out = filled_ < n ? delay_[0] : delay_[head_];
   return true;
 }
 
@@ -49,7 +69,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   link_ = std::make_unique<hw::MomavLink>(plant_->bus(), hw_);
   alloc_ = make_allocator(o.allocator, airframe_, settings);
   pid_ = std::make_unique<PoseController>(gains, *airframe_.mass_kg, airframe_.gravity_m_s2);
-  pose_ = std::make_unique<SimPoseSource>(*plant_);
+  pose_ = std::make_unique<SimPoseSource>(*plant_, o.pose);
   FlightLoopOptions lo = o.loop;
   lo.auto_arm = true;
   loop_ = std::make_unique<FlightLoop>(airframe_, *alloc_, *pid_, *link_, *pose_, sp_, log_, lo);

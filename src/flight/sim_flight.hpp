@@ -3,7 +3,9 @@
 // a MomavPlant, the pose taken from the model. `fast` runs it as fast as the
 // machine can (same fixed step); otherwise ticks are paced to real time.
 // Tests reach in between ticks (on_tick) to inject faults.
+#include <array>
 #include <functional>
+#include <random>
 #include <memory>
 #include <string>
 
@@ -13,16 +15,31 @@
 
 namespace momav {
 
-// The model's pose as a pose source; can be frozen (stops delivering) to test the stale-pose failsafe.
+// Motion-capture imperfections for simulated flights (default: none).
+struct SimPoseOptions {
+  int latency_ticks = 0;         // the pose handed to the loop is this many ticks old
+  double noise_position_m = 0;   // Gaussian sigma per axis
+  double noise_angle_rad = 0;    // Gaussian sigma of a small rotation per axis
+  unsigned seed = 1;
+};
+
+// The model's pose as a pose source; can be frozen (stops delivering) to test
+// the stale-pose failsafe. No allocation after construction.
 class SimPoseSource final : public PoseSource {
  public:
-  explicit SimPoseSource(const sim::MomavPlant& plant) : plant_(plant) {}
+  static constexpr int kMaxLatencyTicks = 64;
+  SimPoseSource(const sim::MomavPlant& plant, SimPoseOptions o = {});
   bool poll(PoseSample& out) override;
   const char* name() const override { return "sim"; }
   bool frozen = false;
 
  private:
   const sim::MomavPlant& plant_;
+  SimPoseOptions o_;
+  std::mt19937 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::array<PoseSample, kMaxLatencyTicks + 1> delay_{};
+  int head_ = 0, filled_ = 0;
   std::uint64_t seq_ = 0;
 };
 
@@ -32,6 +49,7 @@ struct SimFlightOptions {
   AllocatorKind allocator = AllocatorKind::Sqp;
   FlightLoopOptions loop;
   sim::PlantOptions plant;
+  SimPoseOptions pose;
   bool fast = true;
   double max_duration_s = 0;  // 0: the trajectory's duration + 1 s
 };

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "flight/sim_flight.hpp"
+#include "core/airframe.hpp"
 #include "test_support.hpp"
 
 using namespace momav;
@@ -73,4 +74,34 @@ TEST(SimFlight, PositionSweepAndRollRevolutionsAreFlown) {
   // The paper gives no figures for this flight; hold it to the orientation sweep's.
   EXPECT_LE(roll.ori.mean, 3.3);
   EXPECT_LE(roll.pos.mean, 20.0);
+}
+
+TEST(SimPoseSource, LatencyDelaysByWholeTicksAndNoiseHasItsSigma) {
+  const Airframe af = load_airframe(test::geometry("momav"));
+  sim::MomavPlant plant(af, hw::load_hardware_config(test::repo_dir() + "/configs/hardware/momav.yaml"));
+  SimPoseOptions o;
+  o.latency_ticks = 3;
+  SimPoseSource delayed(plant, o);
+  std::vector<double> z;
+  PoseSample s;
+  for (int k = 0; k < 10; ++k) {
+    z.push_back(plant.state().position_m.z());
+    ASSERT_TRUE(delayed.poll(s));
+    if (k >= 3) EXPECT_DOUBLE_EQ(s.position_m.z(), z[std::size_t(k - 3)]) << k;
+    plant.advance(0.004);  // free fall: z changes every tick
+  }
+  SimPoseOptions n;
+  n.noise_position_m = 0.002;
+  SimPoseSource noisy(plant, n);
+  double sum = 0, sum2 = 0;
+  const double z0 = plant.state().position_m.z();
+  const int N = 4000;
+  for (int k = 0; k < N; ++k) {
+    noisy.poll(s);
+    const double e = s.position_m.z() - z0;
+    sum += e;
+    sum2 += e * e;
+  }
+  EXPECT_NEAR(sum / N, 0.0, 4 * 0.002 / std::sqrt(double(N)));
+  EXPECT_NEAR(std::sqrt(sum2 / N), 0.002, 0.0002);
 }
