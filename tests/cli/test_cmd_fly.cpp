@@ -70,7 +70,9 @@ TEST(CmdFly, SigtermSendsThrottleZeroAndExits130) {
   {
     std::ofstream sh(dir + "/run.sh");
     sh << "'" << MOMAV_EXE << "' fly --sim --trajectory hold --rest 10 --json --log " << dir << "/log.csv >" << dir
-       << "/out 2>" << dir << "/err &\npid=$!\nsleep 1.5\nkill -TERM $pid\nwait $pid\necho $? >" << dir << "/rc\n";
+       << "/out 2>" << dir << "/err &\npid=$!\n"
+       << "for i in $(seq 1 200); do grep -q armed " << dir << "/err 2>/dev/null && break; sleep 0.1; done\n"
+       << "sleep 0.5\nkill -TERM $pid\nwait $pid\necho $? >" << dir << "/rc\n";
   }
   ASSERT_EQ(std::system(("sh " + dir + "/run.sh").c_str()), 0);
   auto slurp = [&](const std::string& f) {
