@@ -96,6 +96,11 @@ EfficiencySummary summarize(const EfficiencyMap& map) {
   return s;
 }
 
+namespace {
+// Rounding noise below the printed precision is written as 0, not -0.000000000.
+double clean(double x) { return std::abs(x) < 5e-10 ? 0.0 : x; }
+}  // namespace
+
 void write_efficiency_csv(const EfficiencyMap& map, const std::string& path) {
   io::AtomicFile f(path);
   std::ostream& os = f.stream();
@@ -109,7 +114,7 @@ void write_efficiency_csv(const EfficiencyMap& map, const std::string& path) {
     const Orientation& o = map.grid.points[k];
     const EfficiencyPoint& p = map.points[k];
     line = fmt::format("{:.6g},{:.6g},{:.6g},{:.9f},{:.9f},{:.9f},{}", o.roll_deg, o.pitch_deg, o.yaw_deg,
-                       o.up_body.x(), o.up_body.y(), o.up_body.z(), to_string(p.status));
+                       clean(o.up_body.x()), clean(o.up_body.y()), clean(o.up_body.z()), to_string(p.status));
     if (p.status == HoverStatus::Optimal) {
       line += fmt::format(",{:.9f},{:.9f}", p.X1, p.X2);
       for (int i = 0; i < arms; ++i) line += fmt::format(",{:.9f}", p.thrust(i));

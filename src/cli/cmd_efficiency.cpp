@@ -1,5 +1,6 @@
 // momav efficiency GEOMETRY...: X1/X2 maps over orientations (paper Eqs. 1-3).
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -56,8 +57,15 @@ void run(const Args& a) {
   // Load every file first: a bad one fails before any work is done.
   std::vector<Airframe> frames;
   for (const auto& g : a.geometries) frames.push_back(load_airframe(io::resolve_data_file(g, "geometries", ".yaml")));
+  // Per-geometry options: with --max-thrust and no --mass each file's own mass_kg is used.
+  std::vector<EfficiencyOptions> frame_opts;
   for (const auto& f : frames) {
-    if (opt.max_thrust_N > 0 && !(opt.mass_kg > 0) && f.mass_kg) opt.mass_kg = *f.mass_kg;
+    EfficiencyOptions o = opt;
+    if (o.max_thrust_N > 0 && !(o.mass_kg > 0)) {
+      if (!f.mass_kg) throw InputError(f.source_file, "mass_kg", "missing (needed with --max-thrust unless --mass is given)");
+      o.mass_kg = *f.mass_kg;
+    }
+    frame_opts.push_back(o);
     if (opt.drag_torque && !(f.motor.has_thrust() && f.motor.has_torque()))
       throw InputError(f.source_file, "motor.torque_constant_Nm", "missing (needed with --drag)");
   }
@@ -67,11 +75,13 @@ void run(const Args& a) {
   std::vector<std::string> csv_paths;
   std::vector<std::vector<std::string>> plot_paths;
   std::vector<OrientationGrid> grids;
-  for (const auto& f : frames) {
-    const EfficiencyMap map = compute_efficiency(f, grid, opt);
+  for (std::size_t fi = 0; fi < frames.size(); ++fi) {
+    const Airframe& f = frames[fi];
+    const EfficiencyOptions& fopt = frame_opts[fi];
+    const EfficiencyMap map = compute_efficiency(f, grid, fopt);
     std::string path;
     if (!a.no_csv) {
-      path = (std::filesystem::path(a.out) / efficiency_csv_name(f.name, opt)).string();
+      path = (std::filesystem::path(a.out) / efficiency_csv_name(f.name, fopt)).string();
       write_efficiency_csv(map, path);
     }
     summaries.push_back(summarize(map));
@@ -79,7 +89,7 @@ void run(const Args& a) {
     if (a.plot) {
       render::PlotRequest req;
       req.out_dir = a.out;
-      const std::string stem = std::filesystem::path(efficiency_csv_name(f.name, opt)).stem().string();
+      const std::string stem = std::filesystem::path(efficiency_csv_name(f.name, fopt)).stem().string();
       plot_paths.back() = render::write_map_figures(orientation_map_from(map), stem, req);
     }
     csv_paths.push_back(path);
@@ -87,7 +97,7 @@ void run(const Args& a) {
   if (a.json) {
     nlohmann::json arr = nlohmann::json::array();
     for (std::size_t k = 0; k < summaries.size(); ++k) {
-      nlohmann::json j = summary_json(summaries[k], grid, opt);
+      nlohmann::json j = summary_json(summaries[k], grid, frame_opts[k]);
       j["file"] = frames[k].source_file;
       if (!csv_paths[k].empty()) j["csv"] = csv_paths[k];
       if (a.plot) j["plots"] = plot_paths[k];

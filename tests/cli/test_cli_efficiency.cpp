@@ -99,6 +99,8 @@ TEST(CliEfficiency, BadInputExitsTwoWithOneClearLine) {
       {"efficiency oct_rot --max-thrust 5 --out " + dir, "--mass"},
       {"efficiency oct_rot --max-thrust -5 --mass 2 --out " + dir, "--max-thrust"},
       {"efficiency oct_rot --drag --out " + dir, "torque_constant_Nm"},
+      {"efficiency oct_rot --grid paper:0.01 --out " + dir, "--grid"},
+      {"efficiency " + dir + " --out " + dir, "is a directory"},
   };
   for (const auto& c : cases) {
     const auto r = run_momav("-q " + c.args);
@@ -109,6 +111,27 @@ TEST(CliEfficiency, BadInputExitsTwoWithOneClearLine) {
   }
   // Nothing was written for the failed runs.
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().extension(), ".yaml") << e.path();
+}
+
+TEST(CliEfficiency, EachGeometryUsesItsOwnMass) {
+  // With --max-thrust and no --mass every file's own mass_kg applies: a light
+  // copy of the drone run after the real one must give the light copy's result.
+  const std::string dir = momav::test::temp_dir("eff_mass");
+  std::ifstream in(momav::test::geometry("momav"));
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string key = "mass_kg: 2.50";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), "mass_kg: 0.50");
+  std::ofstream(dir + "/light.yaml") << text;
+  const std::string common = " --grid paper:10 --max-thrust 6 --json --no-csv";
+  const auto alone = run_momav("-q efficiency " + dir + "/light.yaml" + common);
+  const auto both = run_momav("-q efficiency momav " + dir + "/light.yaml" + common);
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  ASSERT_EQ(both.status, 0) << both.err;
+  const auto a = nlohmann::json::parse(alone.out), b = nlohmann::json::parse(both.out);
+  EXPECT_EQ(a[0]["feasible"], b[1]["feasible"]);
+  EXPECT_EQ(a[0]["infeasible"].get<int>(), 0);  // 6 N motors lift 0.5 kg everywhere
+  EXPECT_GT(b[0]["infeasible"].get<int>(), 0);  // but not 2.5 kg (4.9 N per motor at best)
 }
 
 TEST(CliEfficiency, InterruptLeavesNoHalfWrittenFile) {
