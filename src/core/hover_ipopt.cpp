@@ -11,6 +11,7 @@
 #include <mutex>
 
 #include "core/hover_problem.hpp"
+#include "core/ipopt_lock.hpp"
 
 namespace momav {
 namespace {
@@ -146,12 +147,12 @@ class HoverTNLP : public Ipopt::TNLP {
   DofVector start_;
 };
 
+}  // namespace
+
 std::mutex& ipopt_mutex() {
   static std::mutex m;
   return m;
 }
-
-}  // namespace
 
 HoverResult solve_hover_ipopt(const WrenchMap& map, const HoverLimits& limits, const Wrench& target,
                               const DofVector* warm_start) {

@@ -13,6 +13,8 @@
 #include <cmath>
 #include <mutex>
 
+#include "core/ipopt_lock.hpp"
+
 #include "core/hover_minmax.hpp"
 
 namespace momav {
@@ -170,15 +172,6 @@ class MinMaxTNLP : public Ipopt::TNLP {
   std::vector<int> disks_;
 };
 
-// Serializes this file's Ipopt calls. Every caller that mixes them with
-// solve_hover_ipopt in several threads goes through solve_hover_minmax_ipopt,
-// which holds this lock around both stages (lock order: this, then the one
-// inside solve_hover_ipopt).
-std::mutex& minmax_mutex() {
-  static std::mutex m;
-  return m;
-}
-
 }  // namespace
 
 HoverResult solve_hover_minmax_ipopt(const WrenchMap& map, const HoverLimits& limits, const Wrench& target,
@@ -188,9 +181,11 @@ HoverResult solve_hover_minmax_ipopt(const WrenchMap& map, const HoverLimits& li
   HoverProblem ls(map, limits);
   const DofVector start = warm_start ? *warm_start : ls.least_norm(target);
   Ipopt::SmartPtr<MinMaxTNLP> nlp = new MinMaxTNLP(map, limits, target, start);
-  std::lock_guard<std::mutex> lock(minmax_mutex());
   Ipopt::ApplicationReturnStatus st;
   {
+    // Stage 1 under the process-wide Ipopt lock (core/ipopt_lock.hpp); stage 2
+    // (solve_hover_ipopt) takes the same lock itself, so it is released first.
+    std::lock_guard<std::mutex> lock(ipopt_mutex());
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->Options()->SetIntegerValue("print_level", 0);
     app->Options()->SetStringValue("sb", "yes");
