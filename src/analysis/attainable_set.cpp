@@ -110,12 +110,13 @@ AttainableSet compute_attainable_set(const WrenchMap& map, const HoverLimits& li
   std::vector<int> pick;  // encoded columns: arm, generator (-1 = plane)
   std::function<void(std::size_t, int)> rec = [&](std::size_t arm, int cols) {
     if (cols == 5) {
-      Eigen::FullPivLU<Eigen::Matrix<double, 6, 5>> lu(M);
-      lu.setThreshold(1e-10);
-      if (lu.rank() < 5) return;
-      // Normal: orthogonal complement of the 5 columns.
-      Eigen::JacobiSVD<Eigen::Matrix<double, 6, 5>> svd(M, Eigen::ComputeFullU);
-      Vec6 n = svd.matrixU().col(5);
+      // Normal: orthogonal complement of the 5 columns (last column of Q of a
+      // column-pivoting QR); rank < 5 spans no hyperplane.
+      Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 6, 5>> qr(M);
+      qr.setThreshold(1e-10);
+      if (qr.rank() < 5) return;
+      Eigen::Matrix<double, 6, 6> Q = qr.householderQ();
+      Vec6 n = Q.col(5);
       int big = 0;
       n.cwiseAbs().maxCoeff(&big);
       if (n(big) < 0) n = -n;

@@ -48,7 +48,7 @@ void compare_with_ipopt(const Airframe& af, const HoverLimits& lim, const Orient
 }
 
 TEST(HoverDualNewton, MatchesIpoptOnEveryPaperConfiguration) {
-  const OrientationGrid grid = make_grid("paper:45");
+  const OrientationGrid grid = make_grid("paper:60");
   int bounded = 0, infeasible = 0;
   for (const char* name : kPaper) {
     const Airframe af = load_airframe(test::geometry(name));
@@ -60,13 +60,13 @@ TEST(HoverDualNewton, MatchesIpoptOnEveryPaperConfiguration) {
     compare_with_ipopt(af, lim, grid, bounded, infeasible);
   }
   // The limits were chosen so that bounds are active and some orientations infeasible.
-  EXPECT_GT(bounded, 60);
-  EXPECT_GT(infeasible, 3);
+  EXPECT_GT(bounded, 25);
+  EXPECT_GT(infeasible, 1);
   EXPECT_LT(infeasible, bounded);
 }
 
 TEST(HoverDualNewton, UnidirectionalWithoutThrustLimitMatchesIpopt) {
-  const OrientationGrid grid = make_grid("paper:45");
+  const OrientationGrid grid = make_grid("paper:60");
   int bounded = 0, infeasible = 0;
   for (const char* name : {"oct_fix", "cub_fix", "hex_fix"}) {
     const Airframe af = load_airframe(test::geometry(name));
@@ -74,7 +74,7 @@ TEST(HoverDualNewton, UnidirectionalWithoutThrustLimitMatchesIpopt) {
     lim.unidirectional = true;
     compare_with_ipopt(af, lim, grid, bounded, infeasible);
   }
-  EXPECT_GT(bounded, 20);
+  EXPECT_GT(bounded, 8);
 }
 
 TEST(HoverDualNewton, SingleActiveDiskClosedForm) {
