@@ -16,7 +16,18 @@ namespace momav {
 HoverLimits efficiency_limits(const Airframe& af, const EfficiencyOptions& opt) {
   HoverLimits lim;
   lim.unidirectional = opt.unidirectional;
-  if (opt.max_thrust_N > 0) {
+  if (opt.file_limits) {
+    if (!(opt.mass_kg > 0)) throw InputError(af.source_file, "mass_kg", "needed with --file-limits (or give --mass)");
+    const double weight_N = opt.mass_kg * af.gravity_m_s2;
+    lim.max_thrust.resize(af.arm_count());
+    for (int i = 0; i < af.arm_count(); ++i) {
+      if (!std::isfinite(af.arms[i].max_thrust_N))
+        throw InputError(af.source_file, fmt::format("arms[{}].max_thrust_N", i),
+                         "missing (needed with --file-limits; or set motor.max_thrust_N)");
+      lim.max_thrust(i) = af.arms[i].max_thrust_N / weight_N;
+    }
+    if (opt.max_thrust_N > 0) lim.max_thrust = lim.max_thrust.cwiseMin(opt.max_thrust_N / weight_N);
+  } else if (opt.max_thrust_N > 0) {
     if (!(opt.mass_kg > 0)) throw InputError("", "--mass", "needed with --max-thrust (must be > 0)");
     const double weight_N = opt.mass_kg * af.gravity_m_s2;
     lim.max_thrust = ArmVector::Constant(af.arm_count(), opt.max_thrust_N / weight_N);

@@ -15,7 +15,8 @@ struct EfficiencyOptions {
   HoverObjective objective = HoverObjective::LeastSquares;
   bool unidirectional = false;  // fixed-tilt thrust >= 0
   double max_thrust_N = 0;      // per-motor limit, 0 = none (needs mass_kg)
-  double mass_kg = 0;           // needed with max_thrust_N
+  double mass_kg = 0;           // needed with max_thrust_N or file_limits
+  bool file_limits = false;     // per-arm limits from the file (arms[i].max_thrust_N / motor.max_thrust_N)
   bool drag_torque = false;     // include propeller drag torque (needs motor constants)
   int threads = 0;              // 0 = hardware concurrency
   bool progress = true;

@@ -8,6 +8,7 @@ std::string efficiency_csv_name(const std::string& name, const EfficiencyOptions
   std::string s = "efficiency_" + name;
   if (opt.unidirectional) s += "_unidirectional";
   if (opt.max_thrust_N > 0) s += fmt::format("_max{:g}N", opt.max_thrust_N);
+  if (opt.file_limits) s += "_filelimits";
   return s + ".csv";
 }
 

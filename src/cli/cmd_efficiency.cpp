@@ -29,6 +29,7 @@ struct Args {
   double max_thrust = 0;
   double mass = 0;
   bool drag = false;
+  bool file_limits = false;
   bool json = false;
   bool no_csv = false;
   bool plot = false;  // --plot: heat maps of what was computed, into --out
@@ -61,8 +62,9 @@ void run(const Args& a) {
   std::vector<EfficiencyOptions> frame_opts;
   for (const auto& f : frames) {
     EfficiencyOptions o = opt;
-    if (o.max_thrust_N > 0 && !(o.mass_kg > 0)) {
-      if (!f.mass_kg) throw InputError(f.source_file, "mass_kg", "missing (needed with --max-thrust unless --mass is given)");
+    o.file_limits = a.file_limits;
+    if ((o.max_thrust_N > 0 || o.file_limits) && !(o.mass_kg > 0)) {
+      if (!f.mass_kg) throw InputError(f.source_file, "mass_kg", "missing (needed with --max-thrust or --file-limits unless --mass is given)");
       o.mass_kg = *f.mass_kg;
     }
     frame_opts.push_back(o);
@@ -123,7 +125,9 @@ void setup(CLI::App& parent) {
   c->add_option("--out", args->out, "directory for the CSV maps")->capture_default_str();
   c->add_flag("--unidirectional", args->unidirectional, "fixed-tilt propellers push only (thrust >= 0)");
   c->add_option("--max-thrust", args->max_thrust, "per-motor thrust limit, N (needs --mass or mass_kg in the file)");
-  c->add_option("--mass", args->mass, "mass, kg (with --max-thrust)");
+  c->add_option("--mass", args->mass, "mass, kg (with --max-thrust or --file-limits)");
+  c->add_flag("--file-limits", args->file_limits,
+              "per-arm thrust limits from the file (arms[i].max_thrust_N, motor.max_thrust_N); with --max-thrust the smaller");
   c->add_flag("--drag", args->drag, "include propeller drag torque (needs the file's motor constants)");
   c->add_flag("--json", args->json, "print the summary as JSON on stdout");
   c->add_flag("--no-csv", args->no_csv, "do not write the CSV maps");

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -132,6 +133,31 @@ TEST(CliEfficiency, EachGeometryUsesItsOwnMass) {
   EXPECT_EQ(a[0]["feasible"], b[1]["feasible"]);
   EXPECT_EQ(a[0]["infeasible"].get<int>(), 0);  // 6 N motors lift 0.5 kg everywhere
   EXPECT_GT(b[0]["infeasible"].get<int>(), 0);  // but not 2.5 kg (4.9 N per motor at best)
+}
+
+TEST(CliEfficiency, FileLimitsApplyPerArm) {
+  // A level hexagon with rotating arms: 1 kg, each arm lifts m g / 6 = 1.63 N
+  // unbounded. Arm 0 limited to 1.0 N in the file: still hovers, the others
+  // carry more, so X2 at level drops below 1; without --file-limits it is 1.
+  const std::string dir = momav::test::temp_dir("eff_limits");
+  std::ofstream f(dir + "/hex.yaml");
+  f << "mass_kg: 1.0\nmotor:\n  max_thrust_N: 10\narms:\n";
+  const double c = std::sqrt(3.0) / 2;
+  const double p[6][2] = {{1, 0}, {0.5, c}, {-0.5, c}, {-1, 0}, {-0.5, -c}, {0.5, -c}};
+  for (int k = 0; k < 6; ++k) {
+    f << "  - position_m: [" << p[k][0] << ", " << p[k][1] << ", 0]\n    rotation_axis: [" << p[k][0] << ", " << p[k][1]
+      << ", 0]\n";
+    if (k == 0) f << "    max_thrust_N: 1.0\n";
+  }
+  f.close();
+  const auto with = run_momav("-q efficiency " + dir + "/hex.yaml --grid paper:180 --file-limits --json --no-csv");
+  const auto without = run_momav("-q efficiency " + dir + "/hex.yaml --grid paper:180 --json --no-csv");
+  ASSERT_EQ(with.status, 0) << with.err;
+  ASSERT_EQ(without.status, 0) << without.err;
+  const auto a = nlohmann::json::parse(with.out), b = nlohmann::json::parse(without.out);
+  EXPECT_EQ(a[0]["infeasible"].get<int>(), 0);
+  EXPECT_NEAR(b[0]["X2"]["max"].get<double>(), 1.0, 1e-9);
+  EXPECT_LT(a[0]["X2"]["max"].get<double>(), 0.99);
 }
 
 TEST(CliEfficiency, InterruptLeavesNoHalfWrittenFile) {
