@@ -9,6 +9,7 @@ std::string efficiency_csv_name(const std::string& name, const EfficiencyOptions
   if (opt.unidirectional) s += "_unidirectional";
   if (opt.max_thrust_N > 0) s += fmt::format("_max{:g}N", opt.max_thrust_N);
   if (opt.file_limits) s += "_filelimits";
+  if (opt.objective == HoverObjective::MinMax) s += "_minmax";
   return s + ".csv";
 }
 
@@ -27,6 +28,7 @@ nlohmann::json summary_json(const EfficiencySummary& s, const OrientationGrid& g
   j["infeasible"] = s.infeasible;
   j["failed"] = s.failed;
   j["unidirectional"] = opt.unidirectional;
+  j["objective"] = opt.objective == HoverObjective::MinMax ? "minmax" : "least-squares";
   j["max_thrust_N"] = opt.max_thrust_N > 0 ? nlohmann::json(opt.max_thrust_N) : nlohmann::json(nullptr);
   auto metric = [&](const MetricExtremes& e) -> nlohmann::json {
     if (!s.any_feasible()) return nullptr;

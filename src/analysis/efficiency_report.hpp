@@ -8,7 +8,7 @@
 
 namespace momav {
 
-// File name of a map: efficiency_<name>[_unidirectional][_max<F>N].csv
+// File name of a map: efficiency_<name>[_unidirectional][_max<F>N][_filelimits][_minmax].csv
 std::string efficiency_csv_name(const std::string& name, const EfficiencyOptions& opt);
 // {"roll_deg", "pitch_deg", "gravity_body": [..]} of grid point k.
 nlohmann::json orientation_json(const OrientationGrid& grid, std::size_t k);

@@ -111,6 +111,14 @@ void run(const Args& a) {
     if (!a.no_csv) std::cout << "maps written to " << a.out << "/\n";
     if (a.plot) std::cout << "heat maps (efficiency_<name>_X1.png, _X2.png) written to " << a.out << "/\n";
   }
+  // A solver failure is not an answer: say so and exit non-zero.
+  std::size_t failed = 0;
+  for (const auto& s : summaries) failed += s.failed;
+  if (failed > 0) {
+    std::fprintf(stderr, "momav: warning: the hover solver failed at %zu orientations (status solver_failed in the CSV)\n",
+                 failed);
+    set_exit_status(kExitFailure);
+  }
 }
 
 void setup(CLI::App& parent) {

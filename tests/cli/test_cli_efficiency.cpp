@@ -160,6 +160,21 @@ TEST(CliEfficiency, FileLimitsApplyPerArm) {
   EXPECT_LT(a[0]["X2"]["max"].get<double>(), 0.99);
 }
 
+TEST(CliEfficiency, MinMaxObjectiveHasItsOwnFileAndCanOnlyRaiseX2) {
+  const std::string dir = momav::test::temp_dir("eff_minmax");
+  const auto ls = run_momav("-q efficiency hex_rot --grid sphere:60 --json --out " + dir);
+  const auto mm = run_momav("-q efficiency hex_rot --grid sphere:60 --objective minmax --json --out " + dir);
+  ASSERT_EQ(ls.status, 0) << ls.err;
+  ASSERT_EQ(mm.status, 0) << mm.err;
+  const auto a = nlohmann::json::parse(ls.out), b = nlohmann::json::parse(mm.out);
+  EXPECT_EQ(b[0]["objective"], "minmax");
+  EXPECT_TRUE(fs::exists(dir + "/efficiency_hex_rot.csv"));
+  EXPECT_TRUE(fs::exists(dir + "/efficiency_hex_rot_minmax.csv"));
+  // Minimizing the largest thrust can only raise X2 = m g / (N max |f_i|).
+  EXPECT_GE(b[0]["X2"]["min"].get<double>(), a[0]["X2"]["min"].get<double>() - 1e-6);
+  EXPECT_GE(b[0]["X2"]["max"].get<double>(), a[0]["X2"]["max"].get<double>() - 1e-6);
+}
+
 TEST(CliEfficiency, InterruptLeavesNoHalfWrittenFile) {
   const std::string dir = momav::test::temp_dir("eff_int");
   const std::string exe = MOMAV_EXE;
