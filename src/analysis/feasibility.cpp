@@ -1,4 +1,5 @@
 #include "analysis/feasibility.hpp"
+#include "analysis/attainable_hull_cgal.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -59,7 +60,19 @@ FeasibilityMap compute_feasibility(const Airframe& af, const OrientationGrid& gr
   if (opt.margins) {
     AttainableSetOptions ao;
     ao.polygon_sides = opt.polygon_sides;
-    const AttainableSet set = compute_attainable_set(wmap, limits, ao);
+    AttainableSet set;
+    if (opt.cgal_hull) {
+      if (!af.all_fixed()) throw InputError(af.source_file, "arms", "--hull cgal needs fixed-tilt arms only");
+      const HullFacets h = cgal_zonotope_hull(wmap, limits);
+      set.normal = h.normal;
+      set.b = h.b;
+      set.outer_b = h.b;
+      set.generators = wmap.dof();
+      set.exact = true;
+      set.shrink = 1.0;
+    } else {
+      set = compute_attainable_set(wmap, limits, ao);
+    }
     out.hull_generators = set.generators;
     out.hull_shrink = set.shrink;
     out.hull_facets = set.normal.size();

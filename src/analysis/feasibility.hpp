@@ -24,6 +24,7 @@ struct FeasibilityOptions {
   HoverObjective objective = HoverObjective::LeastSquares;
   bool margins = true;
   int polygon_sides = 16;  // vertices sampled on each rotating arm's disk boundary (attainable set)
+  bool cgal_hull = false;  // attainable set from CGAL's exact hull of the thrust-box corners (fixed-tilt arms)
   int threads = 0;
   bool progress = true;
 };

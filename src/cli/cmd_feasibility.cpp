@@ -31,6 +31,7 @@ struct Args {
   bool no_csv = false;
   bool no_margins = false;
   int polygon_sides = 16;
+  std::string hull = "enumerate";
   int threads = 0;
 };
 
@@ -51,6 +52,8 @@ void run(const Args& a) {
   opt.unidirectional = a.unidirectional;
   opt.margins = !a.no_margins;
   opt.polygon_sides = a.polygon_sides;
+  if (a.hull == "cgal") opt.cgal_hull = true;
+  else if (a.hull != "enumerate") throw InputError("", "--hull", "expected enumerate or cgal, got '" + a.hull + "'");
   opt.threads = a.threads;
   const Airframe af = load_airframe(io::resolve_data_file(a.geometry, "geometries", ".yaml"));
   if (a.mass != 0) opt.mass_kg = require_positive(a.mass, "--mass");
@@ -101,7 +104,7 @@ void run(const Args& a) {
       j["force_margin_error_bound_N"] = s.force_margin_error_N;
       j["torque_margin_error_bound_Nm"] = s.torque_margin_error_Nm;
       j["attainable_set"] = {{"generators", map.hull_generators}, {"facets", map.hull_facets},
-                             {"exact", map.hull_exact}, {"polygon_sides", opt.polygon_sides},
+                             {"exact", map.hull_exact}, {"polygon_sides", opt.polygon_sides}, {"method", opt.cgal_hull ? "cgal" : "enumerate"},
                              {"shrink", map.hull_shrink}};
     }
     j["X2_min"] = s.feasible ? nlohmann::json(s.X2.min) : nlohmann::json(nullptr);
@@ -154,6 +157,9 @@ void setup(CLI::App& parent) {
   c->add_option("--out", args->out, "directory for the CSV map")->capture_default_str();
   c->add_option("--polygon-sides", args->polygon_sides,
                 "vertices sampled on each rotating arm's thrust disk for the attainable set (even, 4..64)")
+      ->capture_default_str();
+  c->add_option("--hull", args->hull,
+                 "attainable set: enumerate (exact zonotope facets) | cgal (CGAL exact hull of the thrust-box corners; fixed-tilt arms)")
       ->capture_default_str();
   c->add_flag("--no-margins", args->no_margins, "skip the control margins (attainable set)");
   c->add_flag("--json", args->json, "print the summary as JSON on stdout");
