@@ -9,6 +9,7 @@
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "io/interrupt.hpp"
+#include "io/parallel_chunks.hpp"
 #include "io/progress.hpp"
 
 namespace momav {
@@ -44,43 +45,24 @@ EfficiencyMap compute_efficiency(const Airframe& af, const OrientationGrid& grid
   const std::size_t n = grid.points.size();
   out.points.resize(n);
 
-  int threads = opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = int(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 256)));
   io::Progress progress("efficiency " + af.name, n, opt.progress);
-  std::atomic<std::size_t> next{0}, ipopt{0};
-  constexpr std::size_t kChunk = 512;
-  auto worker = [&] {
-    for (;;) {
+  std::atomic<std::size_t> ipopt{0};
+  io::parallel_chunks(n, opt.threads, 512, progress, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
       if (io::interrupted()) return;
-      const std::size_t begin = next.fetch_add(kChunk);
-      if (begin >= n) return;
-      const std::size_t end = std::min(n, begin + kChunk);
-      for (std::size_t k = begin; k < end; ++k) {
-        if (io::interrupted()) return;
-        const HoverResult r = problem.solve(problem.hover_wrench(grid.points[k].up_body, 1.0), opt.solver);
-        EfficiencyPoint& p = out.points[k];
-        p.status = r.status;
-        p.used_ipopt = r.used_ipopt;
-        if (r.used_ipopt) ipopt.fetch_add(1, std::memory_order_relaxed);
-        if (r.ok()) {
-          p.thrust = r.thrust;
-          const EfficiencyMetrics m = efficiency_metrics(r.thrust, 1.0);
-          p.X1 = m.X1;
-          p.X2 = m.X2;
-        }
+      const HoverResult r = problem.solve(problem.hover_wrench(grid.points[k].up_body, 1.0), opt.solver);
+      EfficiencyPoint& p = out.points[k];
+      p.status = r.status;
+      p.used_ipopt = r.used_ipopt;
+      if (r.used_ipopt) ipopt.fetch_add(1, std::memory_order_relaxed);
+      if (r.ok()) {
+        p.thrust = r.thrust;
+        const EfficiencyMetrics m = efficiency_metrics(r.thrust, 1.0);
+        p.X1 = m.X1;
+        p.X2 = m.X2;
       }
-      progress.advance(end - begin);
     }
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
-  io::throw_if_interrupted();
-  progress.finish();
+  });
   out.ipopt_solves = ipopt.load();
   return out;
 }

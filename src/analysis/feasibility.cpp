@@ -1,4 +1,5 @@
 #include "analysis/feasibility.hpp"
+#include "io/parallel_chunks.hpp"
 #include "analysis/attainable_hull_cgal.hpp"
 
 #include <algorithm>
@@ -82,18 +83,10 @@ FeasibilityMap compute_feasibility(const Airframe& af, const OrientationGrid& gr
   auto t1 = clock::now();
   out.hull_seconds = std::chrono::duration<double>(t1 - t0).count();
 
-  int threads = opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = int(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 256)));
   io::Progress progress("feasibility " + af.name, n, opt.progress);
-  std::atomic<std::size_t> next{0}, ipopt{0};
-  constexpr std::size_t kChunk = 256;
+  std::atomic<std::size_t> ipopt{0};
   const bool fast_ls = opt.solver == HoverSolver::Auto && opt.objective == HoverObjective::LeastSquares;
-  auto worker = [&] {
-    for (;;) {
-      if (io::interrupted()) return;
-      const std::size_t begin = next.fetch_add(kChunk);
-      if (begin >= n) return;
-      const std::size_t end = std::min(n, begin + kChunk);
+  io::parallel_chunks(n, opt.threads, 256, progress, [&](std::size_t begin, std::size_t end) {
       // Warm start: the dual of the previous (neighbouring) orientation.
       Eigen::Matrix<double, 6, 1> lambda;
       lambda.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -139,18 +132,7 @@ FeasibilityMap compute_feasibility(const Airframe& af, const OrientationGrid& gr
           p.torque_margin_Nm = cm.torque * out.weight_N;
         }
       }
-      progress.advance(end - begin);
-    }
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
-  io::throw_if_interrupted();
-  progress.finish();
+  });
   out.ipopt_solves = ipopt.load();
   if (margins) {
     const FeasibilitySummary s = summarize(out);
