@@ -71,20 +71,14 @@ EfficiencySummary summarize(const EfficiencyMap& map) {
   EfficiencySummary s;
   s.name = map.name;
   s.orientations = map.points.size();
-  bool first = true;
   for (std::size_t k = 0; k < map.points.size(); ++k) {
     const EfficiencyPoint& p = map.points[k];
     if (p.status == HoverStatus::Infeasible) ++s.infeasible;
     if (p.status == HoverStatus::SolverFailed) ++s.failed;
     if (p.status != HoverStatus::Optimal) continue;
     ++s.feasible;
-    auto upd = [&](MetricExtremes& e, double v) {
-      if (first || v < e.min) e.min = v, e.argmin = k;
-      if (first || v > e.max) e.max = v, e.argmax = k;
-    };
-    upd(s.X1, p.X1);
-    upd(s.X2, p.X2);
-    first = false;
+    s.X1.add(p.X1, k);
+    s.X2.add(p.X2, k);
   }
   return s;
 }

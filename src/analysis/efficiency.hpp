@@ -39,6 +39,13 @@ struct EfficiencyMap {
 struct MetricExtremes {
   double min = 0, max = 0;
   std::size_t argmin = 0, argmax = 0;  // index into the grid
+  std::size_t count = 0;               // values seen
+  // Takes value v of grid point k; ties keep the first point.
+  void add(double v, std::size_t k) {
+    if (count == 0 || v < min) min = v, argmin = k;
+    if (count == 0 || v > max) max = v, argmax = k;
+    ++count;
+  }
 };
 
 struct EfficiencySummary {

@@ -160,12 +160,8 @@ FeasibilitySummary summarize(const FeasibilityMap& map) {
     if (p.status == HoverStatus::SolverFailed) ++s.failed;
     if (p.status != HoverStatus::Optimal) continue;
     ++s.feasible;
-    auto upd = [&](MetricExtremes& e, double v) {
-      if (first || v < e.min) e.min = v, e.argmin = k;
-      if (first || v > e.max) e.max = v, e.argmax = k;
-    };
-    upd(s.X1, p.X1);
-    upd(s.X2, p.X2);
+    s.X1.add(p.X1, k);
+    s.X2.add(p.X2, k);
     if (first || p.force_margin_N < s.min_force_margin_N) s.min_force_margin_N = p.force_margin_N, s.argmin_force = k;
     if (first || p.torque_margin_Nm < s.min_torque_margin_Nm)
       s.min_torque_margin_Nm = p.torque_margin_Nm, s.argmin_torque = k;

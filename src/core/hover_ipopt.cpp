@@ -11,7 +11,7 @@
 #include <mutex>
 
 #include "core/hover_problem.hpp"
-#include "core/ipopt_lock.hpp"
+#include "core/ipopt_app.hpp"
 
 namespace momav {
 namespace {
@@ -154,20 +154,25 @@ std::mutex& ipopt_mutex() {
   return m;
 }
 
+Ipopt::SmartPtr<Ipopt::IpoptApplication> make_ipopt_app(bool linear_constraints) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetNumericValue("tol", 1e-11);
+  app->Options()->SetIntegerValue("max_iter", 500);
+  app->Options()->SetStringValue("jac_c_constant", linear_constraints ? "yes" : "no");
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetStringValue("print_timing_statistics", "no");
+  return app;
+}
+
 HoverResult solve_hover_ipopt(const WrenchMap& map, const HoverLimits& limits, const Wrench& target,
                               const DofVector* warm_start) {
   HoverResult r;
   r.used_ipopt = true;
   Ipopt::SmartPtr<HoverTNLP> nlp = new HoverTNLP(map, limits, target, warm_start);
   std::lock_guard<std::mutex> lock(ipopt_mutex());
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", 0);
-  app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetNumericValue("tol", 1e-11);
-  app->Options()->SetIntegerValue("max_iter", 500);
-  app->Options()->SetStringValue("jac_c_constant", "yes");
-  app->Options()->SetStringValue("mu_strategy", "adaptive");
-  app->Options()->SetStringValue("print_timing_statistics", "no");
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_ipopt_app(true);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     r.status = HoverStatus::SolverFailed;
     r.message = "Ipopt initialization failed";

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <mutex>
 
-#include "core/ipopt_lock.hpp"
+#include "core/ipopt_app.hpp"
 
 #include "core/hover_minmax.hpp"
 
@@ -183,16 +183,10 @@ HoverResult solve_hover_minmax_ipopt(const WrenchMap& map, const HoverLimits& li
   Ipopt::SmartPtr<MinMaxTNLP> nlp = new MinMaxTNLP(map, limits, target, start);
   Ipopt::ApplicationReturnStatus st;
   {
-    // Stage 1 under the process-wide Ipopt lock (core/ipopt_lock.hpp); stage 2
+    // Stage 1 under the process-wide Ipopt lock (core/ipopt_app.hpp); stage 2
     // (solve_hover_ipopt) takes the same lock itself, so it is released first.
     std::lock_guard<std::mutex> lock(ipopt_mutex());
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetIntegerValue("print_level", 0);
-    app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetNumericValue("tol", 1e-11);
-    app->Options()->SetIntegerValue("max_iter", 500);
-    app->Options()->SetStringValue("jac_c_constant", "no");
-    app->Options()->SetStringValue("mu_strategy", "adaptive");
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_ipopt_app(false);  // the epigraph constraints are quadratic
     if (app->Initialize() != Ipopt::Solve_Succeeded) {
       r.status = HoverStatus::SolverFailed;
       r.message = "Ipopt initialization failed";
