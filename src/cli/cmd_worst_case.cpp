@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "analysis/worst_case.hpp"
+#include "analysis/worst_case_fast.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
 #include "core/airframe.hpp"
@@ -20,6 +21,7 @@ struct Args {
   std::string solver = "auto";
   std::string seed_grid = "paper";
   int direct_evaluations = 4000;
+  std::string method = "fast";
   bool json = false;
 };
 
@@ -40,9 +42,18 @@ void run(const Args& a) {
   opt.direct_evaluations = a.direct_evaluations;
   std::vector<Airframe> frames;
   for (const auto& g : a.geometries) frames.push_back(load_airframe(io::resolve_data_file(g, "geometries", ".yaml")));
+  if (a.method != "fast" && a.method != "search")
+    throw InputError("", "--method", "expected fast or search, got '" + a.method + "'");
+  // fast: closed forms / the min-max dual (analysis/worst_case_fast.hpp); search: the NLopt
+  // search over the per-orientation solver. --solver ipopt always searches.
+  const bool fast = a.method == "fast" && opt.solver == HoverSolver::Auto;
+  FastWorstCaseOptions fo;
+  fo.metric = opt.metric;
+  fo.objective = opt.objective;
+  if (fast) opt.seed_grid = std::string("fast:") + fast_worst_case_method(fo);
   nlohmann::json arr = nlohmann::json::array();
   for (const auto& af : frames) {
-    const WorstCaseResult r = find_worst_case(af, opt);
+    const WorstCaseResult r = fast ? fast_worst_case(af, fo) : find_worst_case(af, opt);
     const Eigen::Vector3d g = -r.up_body;
     if (a.json) {
       arr.push_back({{"name", af.name},
@@ -77,6 +88,9 @@ void setup(CLI::App& parent) {
   c->add_option("--seed-grid", args->seed_grid, "grid evaluated first (the result is never worse)")
       ->capture_default_str();
   c->add_option("--direct-evaluations", args->direct_evaluations, "DIRECT-L budget")->capture_default_str();
+  c->add_option("--method", args->method,
+                 "fast (closed forms, min-max dual; docs/design.md) | search (seed grid + DIRECT-L + Nelder-Mead)")
+      ->capture_default_str();
   c->add_flag("--json", args->json, "print the result as JSON on stdout (an array for several geometries)");
   c->callback([args] { run(*args); });
 }

@@ -1,0 +1,21 @@
+# Design search: parametric airframe families, sweeps and optimisation
+# (docs/design.md). MPI (Open MPI) is optional: without it the searches run on
+# threads only and `--mpi` says MPI is unavailable.
+file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(momav_design STATIC ${SOURCES})
+target_link_libraries(momav_design PUBLIC momav_analysis momav_core momav_io Eigen3::Eigen fmt::fmt PRIVATE NLopt::nlopt Threads::Threads)
+option(MOMAV_WITH_MPI "Build momav design/sweep with MPI (if found)" ON)
+if(MOMAV_WITH_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+if(MOMAV_WITH_MPI AND MPI_C_FOUND)
+  target_link_libraries(momav_design PRIVATE MPI::MPI_C)
+  target_compile_definitions(momav_design PRIVATE MOMAV_HAVE_MPI=1)
+  set(MOMAV_HAVE_MPI ON CACHE INTERNAL "")
+  find_program(MOMAV_MPIEXEC NAMES mpirun mpiexec HINTS ${MPIEXEC_EXECUTABLE})
+  message(STATUS "momav design: MPI found (${MPI_C_LIBRARIES})")
+else()
+  set(MOMAV_HAVE_MPI OFF CACHE INTERNAL "")
+  message(STATUS "momav design: MPI not found or disabled; design/sweep run on threads only")
+endif()
+set_property(GLOBAL APPEND PROPERTY MOMAV_LAYERS momav_design)

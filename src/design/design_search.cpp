@@ -1,0 +1,304 @@
+// Design search: seeded global sample + NLopt Subplex multistart (see design_search.hpp).
+#include "design/design_search.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+#include "core/rotation.hpp"
+#include "io/errors.hpp"
+#include "io/interrupt.hpp"
+#include "io/progress.hpp"
+
+namespace momav::design {
+namespace {
+
+// Uniform [0, 1) numbers of sample i (its own generator: independent of the split).
+struct SampleRng {
+  std::uint64_t s;
+  SampleRng(std::uint64_t seed, std::uint64_t i) : s(seed * 0x9E3779B97F4A7C15ull + i * 0xD1B54A32D192ED03ull + 1) {}
+  double next() {  // splitmix64
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return double(z >> 11) * 0x1.0p-53;
+  }
+};
+
+std::string default_family(ArmKind t) { return t == ArmKind::Rotating ? "rotating-free" : "fixed-free"; }
+
+}  // namespace
+
+double max_min_angle_deg(int n) {
+  if (n <= 2) return 180.0;
+  if (n == 3) return 120.0;
+  const double w = double(n) * kPi / (6.0 * (n - 2));
+  const double c = 1.0 / std::tan(w);
+  return rad2deg(std::acos(std::clamp((c * c - 1.0) / 2.0, -1.0, 1.0)));
+}
+
+Airframe design_airframe(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt) {
+  Airframe af = family_airframe_unchecked(spec, values);
+  if (opt.constraints.com_at_origin) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& a : af.arms) mean += a.position_m;
+    mean /= af.arm_count();
+    for (auto& a : af.arms) a.position_m -= mean;
+  }
+  return af;
+}
+
+CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt,
+                                  WorstCaseResult* worst) {
+  CandidateValue c;
+  const Airframe raw = family_airframe_unchecked(spec, values);
+  const double L = std::max(1e-12, values[spec.index("arm_length_m")]);
+  // Constraints on the uncentred arms (distances and the directions' angles).
+  double min_angle = kPi, min_dist = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < raw.arm_count(); ++i)
+    for (int j = i + 1; j < raw.arm_count(); ++j) {
+      const Eigen::Vector3d a = raw.arms[i].position_m, b = raw.arms[j].position_m;
+      min_angle = std::min(min_angle, std::atan2(a.cross(b).norm(), a.dot(b)));
+      min_dist = std::min(min_dist, (a - b).norm());
+    }
+  if (opt.constraints.min_arm_angle_deg > 0)
+    c.violation += std::max(0.0, deg2rad(opt.constraints.min_arm_angle_deg) - min_angle);
+  if (opt.constraints.prop_radius_m > 0)
+    c.violation += std::max(0.0, 2 * opt.constraints.prop_radius_m - min_dist) / L;
+  const Airframe af = design_airframe(spec, values, opt);
+  try {
+    validate_airframe(af);
+    c.valid = true;
+  } catch (const InputError&) {
+    c.valid = false;
+  }
+  if (c.valid) {
+    FastWorstCaseOptions o;
+    o.metric = opt.metric;
+    o.objective = opt.objective;
+    o.unidirectional = opt.unidirectional;
+    const WorstCaseResult r = fast_worst_case(af, o);
+    c.value = std::isfinite(r.min) ? r.min : 0.0;
+    if (worst) *worst = r;
+  }
+  return c;
+}
+
+DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string family = opt.family.empty() ? default_family(opt.arm_type) : opt.family;
+  const FamilySpec spec = family_spec(family, opt.arms, opt.family_options, "--family");
+  if (spec.arm_type != opt.arm_type)
+    throw InputError("", "--family",
+                     fmt::format("{} has {} arms, not {}", family, spec.arm_type == ArmKind::Rotating ? "rotating" : "fixed",
+                                 opt.arm_type == ArmKind::Rotating ? "rotating" : "fixed"));
+  if (opt.evaluations < 10 || opt.evaluations > 100000000)
+    throw InputError("", "--evaluations", "must be from 10 to 1e8");
+  if (!(opt.arm_length_m > 0) || !std::isfinite(opt.arm_length_m))
+    throw InputError("", "--arm-length", "must be a positive number");
+  const double bound = max_min_angle_deg(opt.arms);
+  const auto& cons = opt.constraints;
+  if (!(cons.min_arm_angle_deg >= 0 && cons.min_arm_angle_deg < 180))
+    throw InputError("", "--min-arm-angle", "must be from 0 to 180 degrees");
+  if (cons.min_arm_angle_deg > bound + 1e-9)
+    throw InputError("", "--min-arm-angle",
+                     fmt::format("no design with {} arms can meet {} deg: {} directions are at most {:.4f} deg apart "
+                                 "(Fejes Toth's bound)",
+                                 opt.arms, cons.min_arm_angle_deg, opt.arms, bound));
+  if (!(cons.prop_radius_m >= 0) || !std::isfinite(cons.prop_radius_m))
+    throw InputError("", "--prop-radius", "must be >= 0");
+  if (cons.prop_radius_m > 0) {
+    const double need = cons.prop_radius_m >= opt.arm_length_m ? 180.0 : rad2deg(2 * std::asin(cons.prop_radius_m / opt.arm_length_m));
+    if (need > bound + 1e-9)
+      throw InputError("", "--prop-radius",
+                       fmt::format("no design with {} arms of {} m can clear propellers of radius {} m: that needs "
+                                   "{:.4f} deg between arms, at most {:.4f} deg is possible (Fejes Toth's bound)",
+                                   opt.arms, opt.arm_length_m, cons.prop_radius_m, need, bound));
+  }
+
+  // Searched parameters: all but the arm length.
+  std::vector<int> dims;
+  for (int i = 0; i < int(spec.parameters.size()); ++i)
+    if (spec.parameters[i].name != "arm_length_m") dims.push_back(i);
+  const int d = int(dims.size());
+  std::vector<double> base = spec.defaults();
+  base[spec.index("arm_length_m")] = opt.arm_length_m;
+  auto full = [&](const double* x) {
+    std::vector<double> v = base;
+    for (int k = 0; k < d; ++k) v[dims[k]] = x[k];
+    return v;
+  };
+
+  DesignResult res;
+  res.spec = spec;
+  res.ranks = ranks.size();
+  res.threads = opt.threads > 0 ? opt.threads : ranks.default_threads();
+  const int R = ranks.size(), me = ranks.rank();
+  const long total = opt.evaluations;
+  const int S = opt.starts > 0 ? opt.starts : int(std::clamp<long>(total / 400, 2, 32));
+  const int M = int(std::max<long>(1, std::min<long>(total - 2L * S, std::max<long>(total * 3 / 10, 1))));
+  const long per_start = std::max<long>(2, (total - M) / S);
+  res.samples = M;
+  res.starts = S;
+  io::Progress progress("design", std::size_t(M + S * per_start), opt.progress && ranks.root());
+
+  // 1. Global sample.
+  std::vector<std::vector<double>> X(M, std::vector<double>(d));
+  for (int i = 0; i < M; ++i)
+    for (int k = 0; k < d; ++k) {
+      const FamilyParameter& p = spec.parameters[dims[k]];
+      X[i][k] = p.default_value;
+    }
+  for (int i = 1; i < M; ++i) {
+    SampleRng g(opt.seed, std::uint64_t(i));
+    for (int k = 0; k < d; ++k) {
+      const FamilyParameter& p = spec.parameters[dims[k]];
+      X[i][k] = p.lo + (p.hi - p.lo) * g.next();
+    }
+  }
+  std::vector<int> mine;
+  for (int i = me; i < M; i += R) mine.push_back(i);
+  std::vector<double> sample_score(M, 0.0);
+  parallel_for(int(mine.size()), res.threads, [&](int j) {
+    const int i = mine[j];
+    sample_score[i] = evaluate_candidate(spec, full(X[i].data()), opt).score();
+    progress.advance();
+  });
+  ranks.sum(sample_score);
+
+  // 2. Local Subplex from the best distinct samples.
+  std::vector<int> order(M);
+  for (int i = 0; i < M; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return sample_score[a] > sample_score[b]; });
+  auto dist = [&](int a, int b) {
+    double s = 0;
+    for (int k = 0; k < d; ++k) {
+      const FamilyParameter& p = spec.parameters[dims[k]];
+      const double t = (X[a][k] - X[b][k]) / (p.hi - p.lo);
+      s += t * t;
+    }
+    return std::sqrt(s / d);
+  };
+  std::vector<int> starts;
+  for (int i : order) {
+    if (int(starts.size()) >= S) break;
+    bool far = true;
+    for (int q : starts) far = far && dist(i, q) > 0.05;
+    if (far) starts.push_back(i);
+  }
+  for (int i : order) {  // not enough distinct samples: repeat the best
+    if (int(starts.size()) >= S) break;
+    starts.push_back(i);
+  }
+  // Per start: [best score, count, x (d), trace (per_start)].
+  const std::size_t W = std::size_t(2 + d + per_start);
+  std::vector<double> out(std::size_t(S) * W, 0.0);
+  std::vector<int> my_starts;
+  for (int s = me; s < S; s += R) my_starts.push_back(s);
+  parallel_for(int(my_starts.size()), res.threads, [&](int j) {
+    const int s = my_starts[j];
+    double* o = &out[std::size_t(s) * W];
+    struct Ctx {
+      const std::function<double(const double*)>* f;
+    };
+    long count = 0;
+    double best = -std::numeric_limits<double>::infinity();
+    std::vector<double> bx = X[starts[s]];
+    std::function<double(const double*)> f = [&](const double* x) {
+      if (io::interrupted()) throw nlopt::forced_stop();
+      const double v = evaluate_candidate(spec, full(x), opt).score();
+      if (count < per_start) o[2 + d + count] = v;
+      ++count;
+      if (v > best) best = v, bx.assign(x, x + d);
+      progress.advance();
+      return v;
+    };
+    Ctx ctx{&f};
+    std::vector<double> lo(d), hi(d), range(d);
+    for (int k = 0; k < d; ++k) {
+      const FamilyParameter& p = spec.parameters[dims[k]];
+      lo[k] = p.lo, hi[k] = p.hi, range[k] = p.hi - p.lo;
+    }
+    // Subplex until the start's budget is spent: a converged run restarts from
+    // the start's best, first with a smaller step, then (no gain) from a
+    // random kick of 5 % of the box (basin hopping, the start's own generator).
+    SampleRng kick(opt.seed ^ 0xA5A5A5A5ull, std::uint64_t(M) + std::uint64_t(s));
+    std::vector<double> x = X[starts[s]];
+    double scale = 0.05, last_best = best;
+    for (int round = 0; count < per_start && round < 1000; ++round) {
+      nlopt::opt local(nlopt::LN_SBPLX, unsigned(d));
+      std::vector<double> step(d);
+      for (int k = 0; k < d; ++k) step[k] = std::max(1e-9, scale) * range[k];
+      local.set_lower_bounds(lo);
+      local.set_upper_bounds(hi);
+      local.set_initial_step(step);
+      local.set_max_objective(
+          [](unsigned, const double* xx, double*, void* data) { return (*static_cast<Ctx*>(data)->f)(xx); }, &ctx);
+      local.set_maxeval(int(per_start - count));
+      local.set_xtol_rel(1e-10);
+      double fx = 0;
+      try {
+        local.optimize(x, fx);
+      } catch (const nlopt::forced_stop&) {
+        break;
+      } catch (const nlopt::roundoff_limited&) {
+      } catch (const std::invalid_argument&) {
+      }
+      const bool gained = best > last_best + 1e-12;
+      last_best = best;
+      x = bx;
+      if (gained || scale > 0.004) {
+        scale = gained ? 0.02 : scale * 0.25;
+      } else {  // converged: kick
+        for (int k = 0; k < d; ++k) x[k] = std::clamp(x[k] + 0.05 * range[k] * (2 * kick.next() - 1), lo[k], hi[k]);
+        scale = 0.05;
+      }
+    }
+    io::throw_if_interrupted();
+    o[0] = best;
+    o[1] = double(std::min(count, per_start));
+    for (int k = 0; k < d; ++k) o[2 + k] = bx[k];
+  });
+  progress.finish();
+  ranks.sum(out);
+
+  // 3. Best over both phases, in canonical order; the history.
+  double best_score = -std::numeric_limits<double>::infinity();
+  std::vector<double> best_x;
+  for (int i = 0; i < M; ++i) {
+    res.history.push_back(sample_score[i]);
+    res.history_phase.push_back(0);
+    if (sample_score[i] > best_score) best_score = sample_score[i], best_x = X[i];
+  }
+  for (int s = 0; s < S; ++s) {
+    const double* o = &out[std::size_t(s) * W];
+    const long count = long(o[1]);
+    for (long k = 0; k < count; ++k) {
+      res.history.push_back(o[2 + d + k]);
+      res.history_phase.push_back(s + 1);
+    }
+    if (o[0] > best_score) best_score = o[0], best_x.assign(o + 2, o + 2 + d);
+  }
+  res.evaluations = long(res.history.size());
+  res.values = full(best_x.data());
+  res.best = evaluate_candidate(spec, res.values, opt, &res.worst);
+  res.start_value = evaluate_candidate(spec, full(X[0].data()), opt);
+  if (res.best.violation > 0) {
+    const std::string option = cons.min_arm_angle_deg > 0 ? "--min-arm-angle" : "--prop-radius";
+    throw InputError("", option,
+                     fmt::format("no design found that meets the constraints ({} candidates; best violation {:.3g})",
+                                 res.evaluations, res.best.violation));
+  }
+  if (!res.best.valid) throw InputError("", "--family", "no fully actuated design found");
+  res.airframe = design_airframe(spec, res.values, opt);
+  res.airframe.name = res.airframe.title = fmt::format("design_{}{}", opt.arms, opt.arm_type == ArmKind::Rotating ? "_rot" : "_fix");
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace momav::design

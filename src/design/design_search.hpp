@@ -1,0 +1,94 @@
+#pragma once
+// `momav design`: the arm geometry that maximizes the worst case, over all
+// orientations, of X1 or X2 (least-squares or min-max allocation), within a
+// family (airframe_family.hpp; default rotating-free / fixed-free), under
+// optional constraints. The worst case of each candidate is
+// analysis/worst_case_fast.hpp (the same as `momav worst-case`).
+//
+// Method (a multistart in the manner of NLopt's MLSL, written out so that it
+// can be split over threads and MPI ranks; NLopt's own MLSL runs in one process):
+//  1. global phase: a seeded sample of the parameter box (point 0 = the
+//     family's defaults, e.g. the octahedron for 6 rotating arms; every point
+//     from its own generator seeded by (seed, index));
+//  2. local phase: NLopt Subplex (LN_SBPLX, derivative-free, deterministic)
+//     from the best distinct samples, each with an equal share of the budget;
+//  3. the best point over both phases (ties: the first in index order).
+// Every candidate's value depends only on its parameters, work is split by
+// index and gathered in index order: the result and the history are the same
+// for any number of threads or ranks.
+// Constraints: a penalty of 10 x violation inside the search; the result must
+// meet them exactly (else InputError naming the option).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "analysis/worst_case_fast.hpp"
+#include "design/airframe_family.hpp"
+#include "design/mpi_ranks.hpp"
+
+namespace momav::design {
+
+struct DesignConstraints {
+  double min_arm_angle_deg = 0;  // between any two arm directions (seen from the centre)
+  // Propeller clearance: no two propeller discs of this radius may touch. A
+  // rotating arm's disc sweeps a ball of the radius about the motor; fixed
+  // arms are checked with the same ball (conservative). 0 = none.
+  double prop_radius_m = 0;
+  // Centre of mass at the origin: the arm positions are shifted by their
+  // mean (equal arm masses), so the body origin is the centre of mass.
+  bool com_at_origin = false;
+};
+
+struct DesignOptions {
+  int arms = 6;
+  ArmKind arm_type = ArmKind::Rotating;
+  std::string family;  // "" = rotating-free / fixed-free
+  FamilyOptions family_options;
+  WorstMetric metric = WorstMetric::X2;
+  HoverObjective objective = HoverObjective::LeastSquares;
+  bool unidirectional = false;
+  DesignConstraints constraints;
+  double arm_length_m = 1.0;
+  long evaluations = 2000;  // candidates, both phases
+  std::uint64_t seed = 1;
+  int starts = 0;           // local starts; 0 = evaluations / 400 within 2..32
+  int threads = 0;          // per rank; 0 = Ranks::default_threads()
+  bool progress = true;
+};
+
+// One candidate: the worst-case value, the constraint violation, validity.
+struct CandidateValue {
+  double value = 0;      // worst case of the metric (0 when not fully actuated)
+  double violation = 0;  // 0 when every constraint holds
+  bool valid = false;
+  double score() const { return value - 10.0 * violation; }
+};
+// Airframe of a point with the constraints' transformation applied (centring).
+Airframe design_airframe(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt);
+CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt,
+                                  WorstCaseResult* worst = nullptr);
+
+// The largest smallest angle N directions can have (Fejes Toth's bound; exact
+// for N = 4, 6, 12), degrees.
+double max_min_angle_deg(int arms);
+
+struct DesignResult {
+  FamilySpec spec;
+  std::vector<double> values;  // best point, spec order
+  Airframe airframe;           // its airframe (valid; centred with com_at_origin)
+  CandidateValue best;
+  WorstCaseResult worst;       // worst orientation of the best
+  CandidateValue start_value;  // the family defaults (point 0)
+  long evaluations = 0;
+  int samples = 0, starts = 0;
+  std::vector<double> history;  // score of every evaluation, canonical order
+  std::vector<int> history_phase;  // 0 sample, 1.. local start k+1
+  int ranks = 1, threads = 1;
+  double wall_s = 0;
+};
+
+// Throws InputError on bad options (arm counts, budgets, a family of the other
+// arm type) and on constraints no design can meet.
+DesignResult run_design(const DesignOptions& opt, const Ranks& ranks);
+
+}  // namespace momav::design

@@ -1,0 +1,105 @@
+// The fast worst cases against independent evaluations: a dense Fibonacci
+// sphere of per-orientation hover solves (the minimum of a sample can never
+// be below the true minimum, and lies close above it), the older NLopt
+// search, and closed forms (regular octahedron).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/worst_case.hpp"
+#include "analysis/worst_case_fast.hpp"
+#include "core/hover_problem.hpp"
+#include "core/orientation_grid.hpp"
+#include "core/rotation.hpp"
+#include "test_support.hpp"
+
+namespace momav {
+namespace {
+
+double sampled_min(const Airframe& af, WorstMetric m, HoverObjective obj, int n) {
+  const WrenchMap map(af, WrenchMap::Options{false});
+  const HoverProblem p(map, {}, obj);
+  double best = 1e9;
+  for (const auto& o : sphere_grid(n).points) {
+    const double v = metric_at(p, m, o.up_body);
+    if (std::isfinite(v)) best = std::min(best, v);
+  }
+  return best;
+}
+
+TEST(WorstCaseFast, LeastSquaresAgainstDenseSphere) {
+  for (const char* name : {"tet_rot", "oct_rot", "cub_rot", "hex_rot", "sqr_rot", "oct_fix", "cub_fix", "odar_fix",
+                           "o7p_fix", "hex_fix"}) {
+    SCOPED_TRACE(name);
+    const Airframe af = load_airframe(test::geometry(name));
+    for (WorstMetric m : {WorstMetric::X2, WorstMetric::X1}) {
+      FastWorstCaseOptions o;
+      o.metric = m;
+      const WorstCaseResult r = fast_worst_case(af, o);
+      const double dense = sampled_min(af, m, HoverObjective::LeastSquares, 20000);
+      EXPECT_LE(r.min, dense + 1e-12);
+      EXPECT_GT(r.min, dense - 2e-3);
+      // The reported direction gives the reported value.
+      const WrenchMap map(af, WrenchMap::Options{false});
+      EXPECT_NEAR(metric_at(HoverProblem(map), m, r.up_body), r.min, 1e-8);
+    }
+  }
+}
+
+TEST(WorstCaseFast, NeverAboveTheNloptSearch) {
+  for (const char* name : {"oct_rot", "odar_fix", "o7p_fix"}) {
+    SCOPED_TRACE(name);
+    const Airframe af = load_airframe(test::geometry(name));
+    WorstCaseOptions so;
+    so.seed_grid = "paper:10";
+    for (WorstMetric m : {WorstMetric::X2, WorstMetric::X1}) {
+      so.metric = m;
+      FastWorstCaseOptions o;
+      o.metric = m;
+      EXPECT_LE(fast_worst_case(af, o).min, find_worst_case(af, so).min + 1e-9);
+    }
+  }
+}
+
+TEST(WorstCaseFast, MinmaxDualAgainstDenseSphere) {
+  for (const char* name : {"tet_rot", "oct_rot", "cub_rot", "hex_rot", "sqr_rot", "cub_fix", "hex_fix"}) {
+    SCOPED_TRACE(name);
+    const Airframe af = load_airframe(test::geometry(name));
+    FastWorstCaseOptions o;
+    o.objective = HoverObjective::MinMax;
+    const WorstCaseResult r = fast_worst_case(af, o);
+    EXPECT_STREQ(fast_worst_case_method(o), "minmax-dual");
+    const double dense = sampled_min(af, WorstMetric::X2, HoverObjective::MinMax, 1000);
+    EXPECT_LE(r.min, dense + 1e-8);
+    EXPECT_GT(r.min, dense - 5e-3);
+    const WrenchMap map(af, WrenchMap::Options{false});
+    EXPECT_NEAR(metric_at(HoverProblem(map, {}, HoverObjective::MinMax), WorstMetric::X2, r.up_body), r.min, 1e-7);
+    // Min-max can only raise X2 over least squares.
+    EXPECT_GE(r.min, fast_worst_case(af, {}).min - 1e-12);
+  }
+}
+
+TEST(WorstCaseFast, UnidirectionalCountsNoHoverAsZero) {
+  // Six push-only thrusters: the allocation is unique and odd in u, so half the
+  // sphere cannot hover; eight (cub_fix) hover everywhere.
+  FastWorstCaseOptions o;
+  o.unidirectional = true;
+  EXPECT_EQ(fast_worst_case(load_airframe(test::geometry("oct_fix")), o).min, 0.0);
+  const Airframe cub = load_airframe(test::geometry("cub_fix"));
+  const WorstCaseResult r = fast_worst_case(cub, o);
+  EXPECT_GT(r.min, 0.05);
+  HoverLimits lim;
+  lim.unidirectional = true;
+  const WrenchMap map(cub, WrenchMap::Options{false});
+  const HoverProblem p(map, lim);
+  double dense = 1e9;
+  for (const auto& q : sphere_grid(4000).points) {
+    const double v = metric_at(p, WorstMetric::X2, q.up_body);
+    dense = std::min(dense, std::isfinite(v) ? v : 0.0);
+  }
+  EXPECT_LE(r.min, dense + 1e-9);
+  EXPECT_GT(r.min, dense - 5e-3);
+}
+
+}  // namespace
+}  // namespace momav

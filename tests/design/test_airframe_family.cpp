@@ -1,0 +1,105 @@
+// Parametric families against the paper's hand-written files (hex_fix,
+// hex_rot, oct_rot, sqr_rot), the file format round trip, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/worst_case_fast.hpp"
+#include "core/airframe.hpp"
+#include "design/airframe_family.hpp"
+#include "io/errors.hpp"
+#include "test_support.hpp"
+
+namespace momav::design {
+namespace {
+
+Airframe point(const std::string& family, int arms, const std::map<std::string, double>& p = {},
+               FamilyOptions o = {}) {
+  const FamilySpec s = family_spec(family, arms, o);
+  return build_family_airframe(s, family_values(s, p));
+}
+
+// Same arm directions (positions up to scale) and thrust geometry.
+void expect_same_arms(const Airframe& a, const Airframe& b, double tol) {
+  ASSERT_EQ(a.arm_count(), b.arm_count());
+  for (int i = 0; i < a.arm_count(); ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_LT((a.arms[i].position_m.normalized() - b.arms[i].position_m.normalized()).norm(), tol);
+    ASSERT_EQ(a.arms[i].kind, b.arms[i].kind);
+    if (a.arms[i].kind == ArmKind::Fixed)
+      EXPECT_LT((a.arms[i].thrust_direction - b.arms[i].thrust_direction).norm(), tol);
+    else  // the same rotation axis up to sign
+      EXPECT_GT(std::abs(a.arms[i].rotation_axis.dot(b.arms[i].rotation_axis)), 1 - tol);
+  }
+}
+
+TEST(AirframeFamily, TiltedPolygonSixThirtyIsHexFix) {
+  expect_same_arms(point("tilted-polygon", 6, {{"tilt_deg", 30}}), load_airframe(test::geometry("hex_fix")), 1e-9);
+}
+
+TEST(AirframeFamily, RotatingPolygonIsHexRotAndRingIsOctRot) {
+  expect_same_arms(point("rotating-polygon", 6), load_airframe(test::geometry("hex_rot")), 1e-9);
+  // oct_rot's file has four-digit vectors.
+  expect_same_arms(point("rotating-ring", 6), load_airframe(test::geometry("oct_rot")), 5e-4);
+  // The default ring is the exact octahedron: worst least-squares X2 = 2/3, X1 = sqrt(2/3).
+  const Airframe oct = point("rotating-ring", 6);
+  EXPECT_NEAR(fast_worst_case(oct, {}).min, 2.0 / 3.0, 1e-12);
+  FastWorstCaseOptions x1;
+  x1.metric = WorstMetric::X1;
+  EXPECT_NEAR(fast_worst_case(oct, x1).min, std::sqrt(2.0 / 3.0), 1e-9);
+}
+
+TEST(AirframeFamily, FreeFamiliesDefaultsAndCentralSymmetry) {
+  // rotating-free defaults to the octahedron ring.
+  expect_same_arms(point("rotating-free", 6), point("rotating-ring", 6), 1e-12);
+  FamilyOptions c;
+  c.symmetry = Symmetry::Central;
+  const FamilySpec s = family_spec("rotating-free", 8, c);
+  EXPECT_EQ(s.index("az3_deg") >= 0, true);
+  EXPECT_EQ(s.index("az4_deg"), -1);  // only the first half has parameters
+  const Airframe af = build_family_airframe(s, family_values(s, {{"az1_deg", 70}, {"el2_deg", 10}}));
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_LT((af.arms[k].position_m + af.arms[k + 4].position_m).norm(), 1e-12);
+    EXPECT_LT((af.arms[k].rotation_axis + af.arms[k + 4].rotation_axis).norm(), 1e-12);
+  }
+  // Independent axes: the axis is its own parameter.
+  FamilyOptions ia;
+  ia.independent_axes = true;
+  const Airframe t = point("rotating-free", 6, {{"axis_az0_deg", 0}, {"axis_el0_deg", 90}}, ia);
+  EXPECT_LT((t.arms[0].rotation_axis - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  EXPECT_GT(t.arms[0].position_m.z(), 0.5);
+}
+
+TEST(AirframeFamily, YamlRoundTrip) {
+  for (const std::string& f : family_names()) {
+    SCOPED_TRACE(f);
+    const Airframe a = point(f, 7, {{"arm_length_m", 0.3}});
+    const Airframe b = parse_airframe(airframe_yaml(a, "test\nsecond line"), f + ".yaml");
+    ASSERT_EQ(a.arm_count(), b.arm_count());
+    for (int i = 0; i < a.arm_count(); ++i) {
+      EXPECT_LT((a.arms[i].position_m - b.arms[i].position_m).norm(), 1e-11);
+      EXPECT_NEAR(a.arms[i].position_m.norm(), 0.3, 1e-12);
+      EXPECT_LT((a.arms[i].basis(0) - b.arms[i].basis(0)).norm(), 1e-11);
+      if (a.arms[i].dof() == 2) {
+        EXPECT_LT((a.arms[i].basis(1) - b.arms[i].basis(1)).norm(), 1e-11);
+      }
+    }
+  }
+}
+
+TEST(AirframeFamily, BadInput) {
+  EXPECT_THROW(family_spec("triangle", 6), InputError);
+  EXPECT_THROW(family_spec("rotating-ring", 3), InputError);
+  EXPECT_THROW(family_spec("rotating-ring", 13), InputError);
+  FamilyOptions c;
+  c.symmetry = Symmetry::Central;
+  EXPECT_THROW(family_spec("rotating-free", 7, c), InputError);
+  EXPECT_THROW(family_spec("rotating-ring", 6, c), InputError);
+  const FamilySpec s = family_spec("tilted-polygon", 6);
+  EXPECT_THROW(family_values(s, {{"tilt", 30}}), InputError);
+  // No tilt: every thrust vertical, not fully actuated.
+  EXPECT_THROW(build_family_airframe(s, family_values(s, {{"tilt_deg", 0}})), InputError);
+}
+
+}  // namespace
+}  // namespace momav::design
