@@ -18,6 +18,9 @@ foreach(dir ${MOMAV_TEST_DIRS})
         set(test_libs momav_io)
       endif()
       target_link_libraries(test_${layer} PRIVATE ${test_libs} GTest::gtest GTest::gtest_main GTest::gmock Threads::Threads)
+      # Extra libraries a layer's tests need (a layer sets MOMAV_TEST_LIBS_<layer>).
+      get_property(extra_test_libs GLOBAL PROPERTY MOMAV_TEST_LIBS_${layer})
+      target_link_libraries(test_${layer} PRIVATE ${extra_test_libs})
       target_compile_definitions(test_${layer} PRIVATE MOMAV_EXE="$<TARGET_FILE:momav>")
       add_dependencies(test_${layer} momav)
       gtest_discover_tests(test_${layer} WORKING_DIRECTORY ${MOMAV_SOURCE_DIR} DISCOVERY_TIMEOUT 60

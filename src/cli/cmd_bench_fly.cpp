@@ -8,6 +8,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
 #include "flight/sim_flight.hpp"
+#include "flight/telemetry_sender.hpp"
 #include "io/errors.hpp"
 
 namespace momav::cli {
@@ -17,6 +18,8 @@ struct Args {
   std::string trajectory = "orientation-sweep", allocator = "sqp", airframe = "momav";
   double rate = 250;
   bool json = false;
+  std::string telemetry;  // udp://HOST:PORT: measure with the telemetry stream on
+  double telemetry_rate_hz = 50;
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -36,6 +39,11 @@ void run(const Args& a) {
   o.allocator = parse_allocator_kind(a.allocator, "--allocator");
   o.loop.rate_hz = a.rate;
   SimFlight f(o, sp);
+  std::unique_ptr<TelemetrySender> telemetry;
+  if (!a.telemetry.empty()) {
+    telemetry = std::make_unique<TelemetrySender>(a.telemetry, a.telemetry_rate_hz);
+    f.loop().set_tick_observer(telemetry.get());
+  }
   f.run();
   std::vector<double> us;
   for (const auto& r : f.log().rows())
@@ -55,13 +63,22 @@ void run(const Args& a) {
                 {"free_fraction_p99", free_p99},
                 {"free_fraction_max", 1.0 - mx / period_us},
                 {"pass", ok},
-                {"fault", to_string(f.loop().fault())}});
+                {"fault", to_string(f.loop().fault())},
+                {"telemetry", telemetry ? nlohmann::json{{"url", a.telemetry},
+                                                         {"rate_hz", a.telemetry_rate_hz},
+                                                         {"sent", telemetry->sent()},
+                                                         {"dropped", telemetry->dropped()},
+                                                         {"errors", telemetry->errors()}}
+                                        : nlohmann::json(nullptr)}});
   } else {
     std::cout << fmt::format("flight loop ({} allocator, {} ticks of {}): compute per tick p50 {:.1f} us, p99 {:.1f} us, "
                              "max {:.1f} us\n",
                              a.allocator, us.size(), a.trajectory, p50, p99, mx)
               << fmt::format("{:.0f} Hz period {:.0f} us: {:.1f} % free at p99 ({:.1f} % at max) -> {}\n", a.rate,
                              period_us, 100 * free_p99, 100 * (1.0 - mx / period_us), ok ? "PASS (> 90 %)" : "FAIL");
+    if (telemetry)
+      std::cout << fmt::format("telemetry to {} at {:g} Hz (flight time): {} sent, {} dropped, {} errors\n", a.telemetry,
+                               a.telemetry_rate_hz, telemetry->sent(), telemetry->dropped(), telemetry->errors());
   }
   set_exit_status(ok ? kExitOk : kExitAnswerNo);
 }
@@ -74,6 +91,9 @@ void setup(CLI::App& parent) {
   c->add_option("--airframe", a->airframe, "airframe file")->capture_default_str();
   c->add_option("--rate", a->rate, "control rate, Hz")->capture_default_str();
   c->add_flag("--json", a->json, "JSON on stdout");
+  c->add_option("--telemetry", a->telemetry, "measure with telemetry datagrams sent to udp://HOST:PORT");
+  c->add_option("--telemetry-rate-hz", a->telemetry_rate_hz, "telemetry datagrams per second of flight time")
+      ->capture_default_str();
   c->callback([a] { run(*a); });
 }
 

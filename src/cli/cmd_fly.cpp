@@ -14,6 +14,7 @@
 #include "cli/common.hpp"
 #include "flight/natnet_pose_source.hpp"
 #include "flight/sim_flight.hpp"
+#include "flight/telemetry_sender.hpp"
 #include "flight/udp_pose_source.hpp"
 #include "hardware/linux_i2c_bus.hpp"
 #include "io/atomic_file.hpp"
@@ -34,7 +35,18 @@ struct Args {
   std::string pose = "natnet", natnet_version = "4.1", natnet_group = "239.255.42.99", natnet_interface = "0.0.0.0";
   int natnet_port = 1511, rigid_body_id = 1, udp_port = 5005;
   bool natnet_y_up = false;
+  std::string telemetry;  // udp://HOST:PORT (docs/monitor.md)
+  double telemetry_rate_hz = 50;
 };
+
+// The live telemetry stream, when --telemetry is given.
+std::unique_ptr<TelemetrySender> make_telemetry(const Args& a, FlightLoop& loop) {
+  if (a.telemetry.empty()) return nullptr;
+  auto t = std::make_unique<TelemetrySender>(a.telemetry, a.telemetry_rate_hz);
+  loop.set_tick_observer(t.get());
+  std::fprintf(stderr, "momav fly: telemetry to %s at %g Hz\n", a.telemetry.c_str(), a.telemetry_rate_hz);
+  return t;
+}
 
 void print_line(const char* line, void*) { std::fprintf(stderr, "momav fly: %s\n", line); }
 
@@ -125,6 +137,7 @@ void run_sim(const Args& a) {
   o.pose.noise_angle_rad = a.pose_noise_deg * M_PI / 180.0;
   SimFlight f(o, *sp);
   f.log().set_sink(print_line, nullptr);
+  const auto telemetry = make_telemetry(a, f.loop());
   const auto w0 = std::chrono::steady_clock::now();
   f.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
@@ -181,6 +194,7 @@ void run_hardware(const Args& a) {
   const double limit = a.duration > 0 ? a.duration : sp->duration_s() + 600.0;
   log.reserve(std::size_t(limit * a.rate) + 16);
   FlightLoop loop(af, *alloc, pid, link, *pose, *sp, log, lo);
+  const auto telemetry = make_telemetry(a, loop);
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   auto now_s = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
@@ -251,6 +265,9 @@ void setup(CLI::App& parent) {
   c->add_option("--rigid-body-id", a->rigid_body_id, "Motive rigid body id of the drone")->capture_default_str();
   c->add_flag("--natnet-y-up", a->natnet_y_up, "Motive streams Y up (convert to Z up)");
   c->add_option("--udp-port", a->udp_port, "port of the simple pose datagram (--pose udp)")->capture_default_str();
+  c->add_option("--telemetry", a->telemetry, "live telemetry datagrams to udp://HOST:PORT (momav monitor)");
+  c->add_option("--telemetry-rate-hz", a->telemetry_rate_hz, "telemetry datagrams per second of flight time")
+      ->capture_default_str();
   c->callback([a] { run(*a); });
 }
 

@@ -214,6 +214,12 @@ bool FlightLoop::tick(double now) {
   row.orientation_error_deg = float(rotation_vector(sp.orientation * q.conjugate()).norm() * 180.0 / M_PI);
   row.compute_us =
       float(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall0).count());
+  if (observer_) {
+    observer_->on_tick(FlightTick{row, arming_.fault(), log_});
+    // The logged compute time includes the observer (telemetry), so bench fly measures its cost.
+    row.compute_us =
+        float(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall0).count());
+  }
   log_.append(row);
 
   if (done_) return false;

@@ -18,6 +18,7 @@
 #include "flight/pose_controller.hpp"
 #include "flight/pose_source.hpp"
 #include "flight/setpoint_source.hpp"
+#include "flight/tick_observer.hpp"
 #include "hardware/momav_link.hpp"
 
 namespace momav {
@@ -55,6 +56,8 @@ class FlightLoop {
   const hw::HardwareState& hardware_state() const { return hw_; }
   const hw::ArmArray& commanded_throttle() const { return throttle_; }
   double armed_time_s() const { return t_armed_; }
+  // Optional: called once per tick with the tick's row (telemetry); nullptr = none.
+  void set_tick_observer(TickObserver* observer) { observer_ = observer; }
 
   double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
 
@@ -88,6 +91,7 @@ class FlightLoop {
   hw::ArmArray throttle_{}, arm_sp_{};
   bool have_arm_sp_ = false;
   bool done_ = false;
+  TickObserver* observer_ = nullptr;
 };
 
 }  // namespace momav

@@ -1,0 +1,117 @@
+#include "monitor/monitor_server.hpp"
+
+#include <httplib.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "io/data_paths.hpp"
+#include "io/errors.hpp"
+
+namespace momav::monitor {
+
+namespace {
+
+std::string slurp(const std::string& path, const std::string& hint) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot read monitor asset" + hint);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string env_or(const char* name, const std::string& fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::string(v) : fallback;
+}
+
+void send_json(httplib::Response& res, const nlohmann::json& j) {
+  res.set_header("Cache-Control", "no-store");
+  res.set_content(j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
+}
+
+}  // namespace
+
+MonitorServer::MonitorServer(const MonitorServerOptions& o, MonitorState& state, ReplayPlayer* replay)
+    : srv_(std::make_unique<httplib::Server>()), state_(state), replay_(replay) {
+  if (o.port < 0 || o.port > 65535) throw InputError("", "--http", "port must be 0..65535");
+  const std::string web = o.web_dir.empty() ? env_or("MOMAV_MONITOR_WEB", io::source_dir() + "/src/monitor/web") : o.web_dir;
+  const std::string three = o.three_dir.empty() ? env_or("MOMAV_THREE_DIR", "/usr/share/javascript/three") : o.three_dir;
+  const std::string three_hint = " (three.js: Debian package libjs-three, installed by scripts/setup.sh)";
+  struct Asset {
+    std::string url, type, body;
+  };
+  auto assets = std::make_shared<std::vector<Asset>>(std::vector<Asset>{
+      {"/", "text/html; charset=utf-8", slurp(web + "/index.html", "")},
+      {"/monitor.js", "text/javascript", slurp(web + "/monitor.js", "")},
+      {"/plots.js", "text/javascript", slurp(web + "/plots.js", "")},
+      {"/view3d.js", "text/javascript", slurp(web + "/view3d.js", "")},
+      {"/monitor.css", "text/css", slurp(web + "/monitor.css", "")},
+      {"/three/three.min.js", "text/javascript", slurp(three + "/three.min.js", three_hint)},
+      {"/three/OrbitControls.js", "text/javascript",
+       slurp(three + "/examples/js/controls/OrbitControls.js", three_hint)},
+  });
+  for (std::size_t k = 0; k < assets->size(); ++k) {
+    srv_->Get((*assets)[k].url, [assets, k](const httplib::Request&, httplib::Response& res) {
+      res.set_header("Cache-Control", "no-cache");
+      res.set_content((*assets)[k].body, (*assets)[k].type.c_str());
+    });
+  }
+  srv_->Get("/index.html", [assets](const httplib::Request&, httplib::Response& res) {
+    res.set_content((*assets)[0].body, (*assets)[0].type.c_str());
+  });
+  auto airframe = std::make_shared<nlohmann::json>(o.airframe);
+  srv_->Get("/airframe.json", [airframe](const httplib::Request&, httplib::Response& res) { send_json(res, *airframe); });
+  srv_->Get("/state.json", [this](const httplib::Request&, httplib::Response& res) {
+    send_json(res, state_.state_json(steady_now_s()));
+  });
+  srv_->Get("/frames.json", [this](const httplib::Request& req, httplib::Response& res) {
+    long after = -1;
+    if (req.has_param("after")) after = std::strtol(req.get_param_value("after").c_str(), nullptr, 10);
+    send_json(res, state_.frames_json(after, steady_now_s()));
+  });
+  srv_->Post("/replay", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!replay_) {
+      res.status = 404;
+      send_json(res, {{"error", "not in replay mode"}});
+      return;
+    }
+    const std::string action = req.has_param("action") ? req.get_param_value("action") : "";
+    if (action == "pause")
+      replay_->pause();
+    else if (action == "play")
+      replay_->play();
+    else if (action == "seek" && req.has_param("t"))
+      replay_->seek(std::strtod(req.get_param_value("t").c_str(), nullptr));
+    else {
+      res.status = 400;
+      send_json(res, {{"error", "expected action=pause|play|seek&t=S"}});
+      return;
+    }
+    send_json(res, replay_->info());
+  });
+  if (o.port == 0) {
+    port_ = srv_->bind_to_any_port("127.0.0.1");
+    if (port_ <= 0) throw InputError("", "--http", "cannot bind 127.0.0.1 to any port");
+  } else {
+    if (!srv_->bind_to_port("127.0.0.1", o.port))
+      throw InputError("", "--http", "cannot bind 127.0.0.1:" + std::to_string(o.port) + " (in use?)");
+    port_ = o.port;
+  }
+}
+
+MonitorServer::~MonitorServer() { stop(); }
+
+void MonitorServer::start() {
+  if (thread_.joinable()) return;
+  thread_ = std::thread([this] { srv_->listen_after_bind(); });
+}
+
+void MonitorServer::stop() {
+  if (!thread_.joinable()) return;
+  srv_->stop();
+  thread_.join();
+}
+
+}  // namespace momav::monitor
