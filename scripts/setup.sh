@@ -9,6 +9,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 PACKAGES+=(libopenmpi-dev openmpi-bin)  # issue 13: momav design/sweep over MPI ranks (optional at build time)
+PACKAGES+=(libcpp-httplib-dev libjs-three chromium)  # issue 12: monitor web server, its 3D view, the browser test
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
