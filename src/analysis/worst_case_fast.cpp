@@ -227,7 +227,10 @@ WorstCaseResult minmax_worst_X2(const WrenchMap& map, const FastWorstCaseOptions
   const MinmaxDual dual(map);
   const double N = map.arms();
   WorstCaseResult r;
-  const int n = opt.seeds > 0 ? opt.seeds : 240;  // h(-v,-mu) = h(v,mu): the upper half is enough
+  // phi(v) = min_mu h(v, mu) is a norm (convex), but its minimum over the sphere can
+  // sit in a narrow dip that a design search will find and exploit if the seeds
+  // miss it: a dense seed set (about 5 degrees apart), then Nelder-Mead.
+  const int n = opt.seeds > 0 ? opt.seeds : 1600;  // h(-v,-mu) = h(v,mu): the upper half is enough
   std::vector<std::pair<double, Vec3>> seeds;
   std::vector<Vec3> seed_mu;
   double best = std::numeric_limits<double>::infinity();
@@ -241,7 +244,7 @@ WorstCaseResult minmax_worst_X2(const WrenchMap& map, const FastWorstCaseOptions
     if (h < best) best = h, best_v = v, best_mu = mu;
   }
   r.grid_min = best / N;
-  for (const Vec3& start : distinct_best(seeds, opt.polish_starts, true, 8.0)) {
+  for (const Vec3& start : distinct_best(seeds, std::max(opt.polish_starts, 8), true, 8.0)) {
     Vec3 mu = Vec3::Zero();
     auto f = [&](const Vec3& v) {
       ++r.evaluations;

@@ -148,6 +148,8 @@ void run(const Args& a) {
                   {"gravity_body", {g.x(), g.y(), g.z()}},
                   {"parameters", params}}},
                 {"start_value", r.start_value.value},
+                {"search_score", r.search_score},
+                {"verified", r.verified},
                 {"reference", {{"name", ref_name}, {"value", ref_value}}},
                 {"evaluations", r.evaluations},
                 {"samples", r.samples},
@@ -163,10 +165,10 @@ void run(const Args& a) {
   std::cout << fmt::format(
       "best {}-arm {} design ({}): worst-case {} {:.9f} at (roll, pitch) = ({:.3f}, {:.3f}) deg\n"
       "{} under the same analysis: {:.9f}; family defaults: {:.9f}\n"
-      "{} candidates ({} samples, {} local starts), {:.2f} s on {} rank(s) x {} thread(s), seed {}\n"
+      "{} candidates ({} samples, {} local starts, {} verified), {:.2f} s on {} rank(s) x {} thread(s), seed {}\n"
       "airframe: {}\nhistory: {}\n",
       a.arms, a.arm_type, r.spec.family, metric, r.best.value, r.worst.roll_deg, r.worst.pitch_deg, ref_name, ref_value,
-      r.start_value.value, r.evaluations, r.samples, r.starts, r.wall_s, r.ranks, r.threads, a.seed, yaml_path,
+      r.start_value.value, r.evaluations, r.samples, r.starts, r.verified, r.wall_s, r.ranks, r.threads, a.seed, yaml_path,
       hist_path);
   if (!figure.empty()) std::cout << "figure: " << figure << "\n";
 }

@@ -54,7 +54,7 @@ Airframe design_airframe(const FamilySpec& spec, const std::vector<double>& valu
 }
 
 CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt,
-                                  WorstCaseResult* worst) {
+                                  WorstCaseResult* worst, bool verify) {
   CandidateValue c;
   const Airframe raw = family_airframe_unchecked(spec, values);
   const double L = std::max(1e-12, values[spec.index("arm_length_m")]);
@@ -82,6 +82,10 @@ CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<doub
     o.metric = opt.metric;
     o.objective = opt.objective;
     o.unidirectional = opt.unidirectional;
+    if (verify) {
+      o.seeds = 8 * (o.objective == HoverObjective::MinMax && o.metric == WorstMetric::X2 ? 1600 : 800);
+      o.polish_starts = 16;
+    }
     const WorstCaseResult r = fast_worst_case(af, o);
     c.value = std::isfinite(r.min) ? r.min : 0.0;
     if (worst) *worst = r;
@@ -267,13 +271,14 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
   progress.finish();
   ranks.sum(out);
 
-  // 3. Best over both phases, in canonical order; the history.
-  double best_score = -std::numeric_limits<double>::infinity();
-  std::vector<double> best_x;
+  // 3. The history in canonical order; verification of the best of each start
+  // and of the 4 best samples.
+  std::vector<std::vector<double>> finalists;
+  res.search_score = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < M; ++i) {
     res.history.push_back(sample_score[i]);
     res.history_phase.push_back(0);
-    if (sample_score[i] > best_score) best_score = sample_score[i], best_x = X[i];
+    res.search_score = std::max(res.search_score, sample_score[i]);
   }
   for (int s = 0; s < S; ++s) {
     const double* o = &out[std::size_t(s) * W];
@@ -282,11 +287,23 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
       res.history.push_back(o[2 + d + k]);
       res.history_phase.push_back(s + 1);
     }
-    if (o[0] > best_score) best_score = o[0], best_x.assign(o + 2, o + 2 + d);
+    res.search_score = std::max(res.search_score, o[0]);
+    finalists.emplace_back(o + 2, o + 2 + d);
   }
+  for (int k = 0; k < std::min(M, 4); ++k) finalists.push_back(X[order[k]]);
   res.evaluations = long(res.history.size());
-  res.values = full(best_x.data());
-  res.best = evaluate_candidate(spec, res.values, opt, &res.worst);
+  std::vector<CandidateValue> checked(finalists.size());
+  std::vector<WorstCaseResult> worst(finalists.size());
+  parallel_for(int(finalists.size()), res.threads, [&](int k) {
+    checked[k] = evaluate_candidate(spec, full(finalists[k].data()), opt, &worst[k], true);
+  });
+  res.verified = int(finalists.size());
+  int win = 0;
+  for (int k = 1; k < int(finalists.size()); ++k)
+    if (checked[k].score() > checked[win].score()) win = k;
+  res.values = full(finalists[win].data());
+  res.best = checked[win];
+  res.worst = worst[win];
   res.start_value = evaluate_candidate(spec, full(X[0].data()), opt);
   if (res.best.violation > 0) {
     const std::string option = cons.min_arm_angle_deg > 0 ? "--min-arm-angle" : "--prop-radius";

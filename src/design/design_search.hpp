@@ -12,7 +12,10 @@
 //     from its own generator seeded by (seed, index));
 //  2. local phase: NLopt Subplex (LN_SBPLX, derivative-free, deterministic)
 //     from the best distinct samples, each with an equal share of the budget;
-//  3. the best point over both phases (ties: the first in index order).
+//  3. verification: the best point of every start and the 4 best samples are
+//     evaluated again with 8 times the worst-case seeds (a design search
+//     finds and exploits any narrow dip of the metric the seeds miss), and
+//     the best verified one wins (ties: the first in index order).
 // Every candidate's value depends only on its parameters, work is split by
 // index and gathered in index order: the result and the history are the same
 // for any number of threads or ranks.
@@ -65,8 +68,9 @@ struct CandidateValue {
 };
 // Airframe of a point with the constraints' transformation applied (centring).
 Airframe design_airframe(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt);
+// verify: the worst case with 8 times the seeds and 16 polish starts (phase 3).
 CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt,
-                                  WorstCaseResult* worst = nullptr);
+                                  WorstCaseResult* worst = nullptr, bool verify = false);
 
 // The largest smallest angle N directions can have (Fejes Toth's bound; exact
 // for N = 4, 6, 12), degrees.
@@ -79,6 +83,8 @@ struct DesignResult {
   CandidateValue best;
   WorstCaseResult worst;       // worst orientation of the best
   CandidateValue start_value;  // the family defaults (point 0)
+  double search_score = 0;     // best score seen in phases 1-2 (before verification)
+  int verified = 0;            // candidates verified in phase 3
   long evaluations = 0;
   int samples = 0, starts = 0;
   std::vector<double> history;  // score of every evaluation, canonical order

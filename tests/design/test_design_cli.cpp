@@ -87,7 +87,7 @@ TEST(DesignCli, MpiTwoRanksEqualOneProcess) {
   if (!design::mpi_available()) GTEST_SKIP() << "built without MPI";
   if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not found";
   const std::string d = tmpdir("mpi");
-  const std::string args = " -q design --arms 6 --objective minmax --evaluations 120 --starts 3 --seed 5 --threads 1 "
+  const std::string args = " -q design --arms 6 --metric X1 --evaluations 120 --starts 3 --seed 5 --threads 1 "
                            "--no-figure --json --out ";
   const auto one = test::run_momav(args + d + "/one");
   ASSERT_EQ(one.status, 0) << one.err;
@@ -103,7 +103,7 @@ TEST(DesignCli, MpiTwoRanksEqualOneProcess) {
   EXPECT_EQ(two["best"]["value"], a["best"]["value"]);
   EXPECT_EQ(two["best"]["parameters"], a["best"]["parameters"]);
   EXPECT_EQ(two["evaluations"], a["evaluations"]);
-  std::ifstream h1(d + "/one/design_6_rot_X2_minmax_history.csv"), h2(d + "/two/design_6_rot_X2_minmax_history.csv");
+  std::ifstream h1(d + "/one/design_6_rot_X1_ls_history.csv"), h2(d + "/two/design_6_rot_X1_ls_history.csv");
   const std::string s1((std::istreambuf_iterator<char>(h1)), {}), s2((std::istreambuf_iterator<char>(h2)), {});
   EXPECT_FALSE(s1.empty());
   EXPECT_EQ(s1, s2);
