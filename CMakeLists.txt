@@ -28,11 +28,19 @@ find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
+# The Python module (python/CMakeLists.txt, issue 16) links the layers' static
+# libraries into a shared object, so everything is compiled position-independent.
+option(MOMAV_PYTHON "build the Python module momav (pybind11) when its packages are found" ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 set(MOMAV_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 add_subdirectory(src)
 
 enable_testing()
 add_subdirectory(tests)
+if(MOMAV_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # A probe that shows why Ipopt calls are serialized (docs/efficiency.md); not run by ctest.
 add_executable(ipopt_thread_probe EXCLUDE_FROM_ALL bench/ipopt_thread_probe.cpp)

@@ -1,0 +1,89 @@
+#pragma once
+// Helpers shared by the Python bindings (python/*_bindings.cpp): running long
+// library calls without the GIL and interruptibly, JSON -> Python objects,
+// argument checks that raise momav.InputError naming the Python parameter.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <Eigen/Core>
+#include <chrono>
+#include <exception>
+#include <future>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "core/hover_problem.hpp"
+#include "core/orientation_grid.hpp"
+#include "io/errors.hpp"
+#include "io/interrupt.hpp"
+
+namespace momav::py_bind {
+
+namespace py = pybind11;
+
+// Runs f() on a worker thread with the GIL released, while the calling thread
+// checks every 50 ms for a pending Python signal (Ctrl-C). On one it sets the
+// library's interrupt flag (io/interrupt.hpp: the sweeps stop at their next
+// chunk), waits for the worker, clears the flag and raises the Python error
+// (KeyboardInterrupt). Library exceptions are rethrown in the caller, where
+// the module's translators turn them into Python exceptions.
+template <class F>
+auto run_interruptible(F&& f) -> decltype(f()) {
+  using R = decltype(f());
+  std::packaged_task<R()> task(std::forward<F>(f));
+  std::future<R> result = task.get_future();
+  bool signalled = false;
+  {
+    py::gil_scoped_release release;
+    std::thread worker(std::move(task));
+    while (result.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
+      if (signalled) continue;
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) {  // the Python error (KeyboardInterrupt) is now set
+        signalled = true;
+        io::set_interrupted(true);
+      }
+    }
+    worker.join();
+  }
+  if (signalled) {
+    io::set_interrupted(false);
+    throw py::error_already_set();
+  }
+  return result.get();
+}
+
+// A JSON document as Python objects (dict, list, float, int, str, None):
+// the same numbers the CLI prints with --json (round-trip doubles).
+py::object to_python(const nlohmann::json& j);
+
+// os.fspath(obj) for str and os.PathLike arguments.
+std::string fspath(const py::handle& obj);
+
+// A finite, > 0 value; InputError("", name, ...) otherwise.
+double require_positive(double v, const char* name);
+// Exactly three finite numbers, normalized when `unit` (InputError names `name`).
+Eigen::Vector3d vec3(const py::handle& obj, const char* name, bool unit = false);
+
+HoverObjective parse_objective(const std::string& s);
+HoverSolver parse_solver(const std::string& s, bool closed_form_allowed);
+std::string objective_name(HoverObjective o);
+
+// An uninitialized float64 numpy array of the given shape, and a pointer to its data.
+py::array_t<double> new_array(std::initializer_list<py::ssize_t> shape);
+
+}  // namespace momav::py_bind
+
+namespace momav::py_bind {
+// A 1-D numpy array of fixed-width unicode strings (dtype <U{width}), e.g. statuses.
+py::array string_array(const std::vector<const char*>& values);
+}  // namespace momav::py_bind
+
+namespace momav::py_bind {
+// The grid coordinates of an orientation map: roll, pitch, yaw (deg, (k,)) and up (k x 3).
+void fill_orientations(const OrientationGrid& grid, py::array_t<double>& roll, py::array_t<double>& pitch,
+                       py::array_t<double>& yaw, py::array_t<double>& up);
+}  // namespace momav::py_bind
