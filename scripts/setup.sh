@@ -10,6 +10,7 @@ PACKAGES=(
 )
 PACKAGES+=(libopenmpi-dev openmpi-bin)  # issue 13: momav design/sweep over MPI ranks (optional at build time)
 PACKAGES+=(libcpp-httplib-dev libjs-three chromium)  # issue 12: monitor web server, its 3D view, the browser test
+PACKAGES+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)  # issue 16: Python module momav, its pytest suite, examples/paper_fig2.py
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
