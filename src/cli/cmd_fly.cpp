@@ -8,11 +8,13 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
+#include <map>
 #include <thread>
 
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
 #include "flight/natnet_pose_source.hpp"
+#include "flight/mocap_settings.hpp"
 #include "flight/sim_flight.hpp"
 #include "flight/udp_pose_source.hpp"
 #include "hardware/linux_i2c_bus.hpp"
@@ -31,6 +33,15 @@ struct Args {
   double rate = 250, duration = 0, min_battery = 21.0, stale_pose_ms = 100, rest = 2.0;
   std::string motor;
   double pose_latency_ms = 0, pose_noise_mm = 0, pose_noise_deg = 0;
+  // Simulated motion capture (issue 10): sim/mocap_model.hpp, flags override --mocap FILE.
+  std::string mocap, estimator = "polyfit";
+  double mocap_rate_hz = 240, pose_drop_fraction = 0, pose_occlusion_ms = 0, pose_jitter_ms = 0;
+  unsigned seed = 1;
+  std::map<std::string, CLI::Option*> given;
+  bool was_given(const std::string& flag) const {
+    auto it = given.find(flag);
+    return it != given.end() && it->second->count() > 0;
+  }
   std::string pose = "natnet", natnet_version = "4.1", natnet_group = "239.255.42.99", natnet_interface = "0.0.0.0";
   int natnet_port = 1511, rigid_body_id = 1, udp_port = 5005;
   bool natnet_y_up = false;
@@ -115,14 +126,17 @@ void run_sim(const Args& a) {
   o.fast = a.fast;
   o.max_duration_s = a.duration;
   o.plant.motor_file = a.motor;
-  if (a.pose_latency_ms < 0 || a.pose_noise_mm < 0 || a.pose_noise_deg < 0 || !std::isfinite(a.pose_latency_ms) ||
-      !std::isfinite(a.pose_noise_mm) || !std::isfinite(a.pose_noise_deg))
-    throw InputError("", "--pose-latency-ms/--pose-noise-*", "must be finite and >= 0");
-  o.pose.latency_ticks = int(std::lround(a.pose_latency_ms * 1e-3 * a.rate));
-  if (o.pose.latency_ticks > SimPoseSource::kMaxLatencyTicks)
-    throw InputError("", "--pose-latency-ms", fmt::format("at most {} control periods", SimPoseSource::kMaxLatencyTicks));
-  o.pose.noise_position_m = a.pose_noise_mm * 1e-3;
-  o.pose.noise_angle_rad = a.pose_noise_deg * M_PI / 180.0;
+  o.use_mocap = true;
+  o.mocap = mocap_options_from_cli(a.mocap, {
+      {"--mocap-rate-hz", a.was_given("--mocap-rate-hz"), a.mocap_rate_hz},
+      {"--pose-latency-ms", a.was_given("--pose-latency-ms"), a.pose_latency_ms},
+      {"--pose-jitter-ms", a.was_given("--pose-jitter-ms"), a.pose_jitter_ms},
+      {"--pose-noise-mm", a.was_given("--pose-noise-mm"), a.pose_noise_mm},
+      {"--pose-noise-deg", a.was_given("--pose-noise-deg"), a.pose_noise_deg},
+      {"--pose-drop-fraction", a.was_given("--pose-drop-fraction"), a.pose_drop_fraction},
+      {"--pose-occlusion-ms", a.was_given("--pose-occlusion-ms"), a.pose_occlusion_ms},
+  }, a.was_given("--seed"), a.seed);
+  o.loop.estimator.kind = parse_estimator_kind(a.estimator, "--estimator");
   SimFlight f(o, *sp);
   f.log().set_sink(print_line, nullptr);
   const auto w0 = std::chrono::steady_clock::now();
@@ -178,6 +192,7 @@ void run_hardware(const Args& a) {
   lo.min_battery_V = a.min_battery;
   lo.stale_pose_s = a.stale_pose_ms * 1e-3;
   lo.auto_arm = a.arm;
+  lo.estimator.kind = parse_estimator_kind(a.estimator, "--estimator");
   const double limit = a.duration > 0 ? a.duration : sp->duration_s() + 600.0;
   log.reserve(std::size_t(limit * a.rate) + 16);
   FlightLoop loop(af, *alloc, pid, link, *pose, *sp, log, lo);
@@ -232,9 +247,24 @@ void setup(CLI::App& parent) {
   c->add_option("--motor", a->motor,
                 "simulation: fitted motor model (configs/motors/NAME.yaml) for the simulated motors; "
                 "default the airframe's linear constants");
-  c->add_option("--pose-latency-ms", a->pose_latency_ms, "simulation: motion-capture latency (whole control periods)");
-  c->add_option("--pose-noise-mm", a->pose_noise_mm, "simulation: motion-capture position noise, sigma per axis");
-  c->add_option("--pose-noise-deg", a->pose_noise_deg, "simulation: motion-capture orientation noise, sigma per axis");
+  a->given["--pose-latency-ms"] =
+      c->add_option("--pose-latency-ms", a->pose_latency_ms, "simulation: motion-capture latency, ms (any value)");
+  a->given["--pose-noise-mm"] =
+      c->add_option("--pose-noise-mm", a->pose_noise_mm, "simulation: motion-capture position noise, sigma per axis");
+  a->given["--pose-noise-deg"] =
+      c->add_option("--pose-noise-deg", a->pose_noise_deg, "simulation: motion-capture orientation noise, sigma per axis");
+  a->given["--mocap-rate-hz"] =
+      c->add_option("--mocap-rate-hz", a->mocap_rate_hz, "simulation: motion-capture frame rate (default 240)");
+  a->given["--pose-drop-fraction"] =
+      c->add_option("--pose-drop-fraction", a->pose_drop_fraction, "simulation: fraction of frames lost, 0..1");
+  a->given["--pose-occlusion-ms"] = c->add_option(
+      "--pose-occlusion-ms", a->pose_occlusion_ms, "simulation: one occlusion burst mid-flight (tracking lost), ms");
+  a->given["--pose-jitter-ms"] =
+      c->add_option("--pose-jitter-ms", a->pose_jitter_ms, "simulation: sigma of the frames' arrival jitter, ms");
+  a->given["--seed"] = c->add_option("--seed", a->seed, "simulation: seed of every random draw (default 1)");
+  c->add_option("--mocap", a->mocap, "simulation: motion-capture file (e.g. configs/mocap/optitrack.yaml); flags override it");
+  c->add_option("--estimator", a->estimator, "velocity estimation: polyfit (order 2, 24 frames) | difference")
+      ->capture_default_str();
   c->add_flag("--fast", a->fast, "simulation: run faster than real time (same fixed step)");
   c->add_option("--duration", a->duration, "stop after this many seconds (0: the trajectory's length)");
   c->add_option("--log", a->log, "CSV flight log")->capture_default_str();

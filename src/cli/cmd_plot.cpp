@@ -8,7 +8,9 @@
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
 #include "io/errors.hpp"
+#include "io/atomic_file.hpp"
 #include "io/interrupt.hpp"
+#include "render/flight_figure.hpp"
 #include "render/map_figures.hpp"
 
 namespace momav::cli {
@@ -42,7 +44,39 @@ std::pair<std::string, render::ColorScale> parse_range(const std::string& s) {
   return {s.substr(0, eq), {v[0], v[1]}};
 }
 
-void run(const Args& a) {
+// Flight logs (`momav fly --log`) become flight figures <stem>.<format> in --out.
+std::vector<std::string> plot_flight_logs(const Args& a, std::vector<std::string>& csvs) {
+  std::vector<std::string> logs, rest, written;
+  for (const auto& f : csvs) (render::is_flight_log_csv(f) ? logs : rest).push_back(f);
+  csvs = rest;
+  if (logs.empty()) return written;
+  if (!a.composite.empty()) throw InputError("", "--composite", "not for flight logs");
+  const render::FigureFormat format = render::parse_figure_format(a.format);
+  std::vector<render::FlightRecord> records;
+  for (const auto& f : logs) records.push_back(render::read_flight_log_csv(f));  // validate all first
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    const std::string stem = std::filesystem::path(logs[k]).stem().string();
+    if (!a.out.empty()) io::ensure_directory(a.out);
+    const std::string path = (std::filesystem::path(a.out) / (stem + render::extension(format))).string();
+    render::write_flight_figure(records[k], a.title.empty() ? "Flight: " + stem : a.title, path, format);
+    written.push_back(path);
+  }
+  return written;
+}
+
+void run(const Args& a_in) {
+  Args a = a_in;
+  std::vector<std::string> flight_figures = plot_flight_logs(a, a.csvs);
+  if (a.csvs.empty()) {
+    if (a.json) {
+      nlohmann::json j = nlohmann::json::array();
+      for (const auto& p : flight_figures) j.push_back(p);
+      print_json({{"files", j}});
+    } else {
+      for (const auto& p : flight_figures) std::cout << "wrote " << p << "\n";
+    }
+    return;
+  }
   render::PlotRequest req;
   req.out_dir = a.out;
   req.format = render::parse_figure_format(a.format);
@@ -67,7 +101,7 @@ void run(const Args& a) {
   for (const auto& f : a.csvs) maps.push_back(read_orientation_csv(f));
   for (const auto& m : maps) render::plot_metrics(m, req);
 
-  std::vector<std::string> written;
+  std::vector<std::string> written = flight_figures;
   const bool per_map = a.composite.empty() || a.sphere;
   if (per_map) {
     render::PlotRequest r = req;
@@ -105,7 +139,7 @@ void setup(CLI::App& parent) {
   auto args = std::make_shared<Args>();
   CLI::App* c = parent.add_subcommand(
       "plot", "heat maps (roll x pitch), sphere views and the paper's composite figures from efficiency/feasibility CSVs");
-  c->add_option("csv", args->csvs, "CSV maps written by `momav efficiency` (or with roll_deg,pitch_deg,status columns)")
+  c->add_option("csv", args->csvs, "CSV maps written by `momav efficiency` (or with roll_deg,pitch_deg,status columns), or flight logs of `momav fly` (flight figure)")
       ->required();
   c->add_option("--out", args->out, "directory for the figures")->capture_default_str();
   c->add_option("--format", args->format, "png | svg | pdf")->capture_default_str();

@@ -64,6 +64,9 @@ class AllocationModel {
   // u = hypot(c, s) and angles atan2(s, c), unwrapped to lie within pi of
   // a_ref when given.
   void pseudoinverse(const Wrench& target, const ArmVector* a_ref, ArmVector& u, ArmVector& a) const;
+  // The least-norm (c, s) solution itself, interleaved (c_0, s_0, c_1, ...):
+  // linear in the wrench (flight/wrench_limiter.hpp uses that).
+  DofVector least_norm_cs(const Wrench& target) const { return P_ * target; }
 
  private:
   const Airframe* airframe_;

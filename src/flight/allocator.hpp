@@ -48,6 +48,7 @@ struct AllocatorOutput {
   double residual = 0;       // ||G||: wrench error of the output (N and Nm stacked), body frame
   double objective = 0;      // O of the output (0 for the pseudoinverse)
   int consecutive_failures = 0;
+  bool wrench_limited = false;  // the set-point was brought back inside what the motors produce (flight/wrench_limiter.hpp)
 };
 
 // Counters since construction / reset(), for benches and logs.
@@ -58,6 +59,7 @@ struct AllocatorStats {
   long early_exits = 0;     // ... of which answered by their own (feasible, improved) iterate (guarded SQP)
   long nonfinite = 0;       // solves that produced NaN/inf
   long faults = 0;          // times max_fail was reached
+  long limited = 0;         // set-points brought back inside what the motors produce
 };
 
 class Allocator {

@@ -10,7 +10,7 @@ namespace momav {
 
 FlightLoop::FlightLoop(const Airframe& af, Allocator& alloc, PoseController& pid, hw::MomavLink& link,
                        PoseSource& pose, const SetpointSource& sp, FlightLog& log, FlightLoopOptions o)
-    : af_(af), alloc_(alloc), pid_(pid), link_(link), pose_(pose), sp_(sp), log_(log), o_(o) {}
+    : af_(af), alloc_(alloc), pid_(pid), link_(link), pose_(pose), sp_(sp), log_(log), o_(o), est_(o.estimator) {}
 
 void FlightLoop::latch(Fault f, double now, const char* detail) {
   if (!arming_.latch(f)) return;
@@ -96,6 +96,7 @@ bool FlightLoop::tick(double now) {
     pose_sample_ = s;
     have_pose_ = true;
     last_pose_t_ = now;
+    est_.add(s, now);  // only a new pose is a measurement
   }
   const bool fresh = have_pose_ && now - last_pose_t_ <= o_.stale_pose_s + 1e-9;
   if (arming_.armed() && !fresh) {
@@ -124,9 +125,14 @@ bool FlightLoop::tick(double now) {
     const double tt = now - t_armed_;
     sp = sp_.at(tt);
     PoseTarget target{sp.position_m, sp.orientation, sp.velocity_m_s, sp.angular_velocity_rad_s};
-    pid_.update(pose_sample_.position_m, pose_sample_.orientation, target, dt);
+    const bool polyfit = o_.estimator.kind == EstimatorKind::PolynomialFit;
+    const StateEstimate& e = est_.estimate();
+    if (polyfit)
+      pid_.update(e.position_m, e.orientation, e.velocity_m_s, e.angular_velocity_rad_s, target, dt);
+    else
+      pid_.update(pose_sample_.position_m, pose_sample_.orientation, target, dt);
     AllocatorInput in;
-    in.orientation = pose_sample_.orientation;
+    in.orientation = polyfit ? e.orientation : pose_sample_.orientation;
     in.force_world_N = pid_.force_world();
     in.torque_world_Nm = pid_.torque_world();
     in.dt_s = dt;

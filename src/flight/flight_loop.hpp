@@ -18,6 +18,7 @@
 #include "flight/pose_controller.hpp"
 #include "flight/pose_source.hpp"
 #include "flight/setpoint_source.hpp"
+#include "flight/state_estimator.hpp"
 #include "hardware/momav_link.hpp"
 
 namespace momav {
@@ -31,6 +32,9 @@ struct FlightLoopOptions {
   double watchdog_window_s = 2.0;
   bool auto_arm = false;         // arm once, as soon as allowed (simulation, tests)
   bool poll_interrupt = true;    // treat io::interrupted() as a fault (SIGINT/SIGTERM)
+  // Pose -> velocity estimation for the PID (issue 10). Difference = the
+  // PID's own differencing of successive ticks' poses (the old behaviour).
+  StateEstimatorOptions estimator{};
 };
 
 class FlightLoop {
@@ -55,6 +59,7 @@ class FlightLoop {
   const hw::HardwareState& hardware_state() const { return hw_; }
   const hw::ArmArray& commanded_throttle() const { return throttle_; }
   double armed_time_s() const { return t_armed_; }
+  const StateEstimator& estimator() const { return est_; }
 
   double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
 
@@ -76,6 +81,7 @@ class FlightLoop {
   bool arm_requested_ = false;
   bool ever_armed_ = false;
 
+  StateEstimator est_;
   PoseSample pose_sample_;
   bool have_pose_ = false;
   double last_pose_t_ = -1e9, last_tick_t_ = -1e9, t_armed_ = 0, t_fault_ = 0;

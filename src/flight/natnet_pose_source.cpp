@@ -26,23 +26,32 @@ PoseSample natnet_to_pose(const natnet::RigidBody& b, bool y_up, std::uint64_t s
   return s;
 }
 
+int natnet_packet_pose(const std::uint8_t* data, int n, const NatNetOptions& o, natnet::Frame& frame, PoseSample& out,
+                       const char** error) {
+  if (n >= 2 && (data[0] | data[1] << 8) != natnet::kFrameOfData) return 0;  // other message types
+  if (const char* err = natnet::parse_frame(data, n, o.version, frame)) {
+    if (error) *error = err;
+    return -1;
+  }
+  int got = 0;
+  for (int i = 0; i < frame.rigid_body_count; ++i) {
+    const natnet::RigidBody& b = frame.rigid_bodies[i];
+    if (b.id != o.rigid_body_id || !b.tracking_valid) continue;
+    out = natnet_to_pose(b, o.y_up, std::uint64_t(frame.frame_number));
+    out.time_s = frame.timestamp_s;
+    got = 1;
+  }
+  return got;
+}
+
 bool NatNetPoseSource::poll(PoseSample& out) {
   bool got = false;
   for (;;) {
     const int n = rx_.receive(buf_.data(), int(buf_.size()));
     if (n < 0) break;
-    if (n >= 2 && (buf_[0] | buf_[1] << 8) != natnet::kFrameOfData) continue;  // other message types
-    if (const char* err = natnet::parse_frame(buf_.data(), n, o_.version, frame_)) {
-      ++bad_;
-      last_error_ = err;
-      continue;
-    }
-    for (int i = 0; i < frame_.rigid_body_count; ++i) {
-      const natnet::RigidBody& b = frame_.rigid_bodies[i];
-      if (b.id != o_.rigid_body_id || !b.tracking_valid) continue;
-      out = natnet_to_pose(b, o_.y_up, std::uint64_t(frame_.frame_number));
-      got = true;
-    }
+    const int r = natnet_packet_pose(buf_.data(), n, o_, frame_, out, &last_error_);
+    if (r < 0) ++bad_;
+    if (r > 0) got = true;
   }
   return got;
 }

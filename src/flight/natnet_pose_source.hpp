@@ -43,6 +43,14 @@ class NatNetPoseSource final : public PoseSource {
 
 // "3.0", "4.0", "4.1" ... -> Version (InputError naming `option` otherwise).
 natnet::Version parse_natnet_version(const std::string& text, const std::string& option);
+// One received datagram, as NatNetPoseSource handles it (also used by the
+// simulator's motion capture, flight/sim_mocap_pose_source.hpp, so both go
+// through the same pipeline): returns 1 and fills `out` when it is a frame of
+// data holding the rigid body `o.rigid_body_id` with tracking valid; 0 when
+// it is another message or the body is absent or not tracked (not a new
+// measurement); -1 when the frame is malformed (*error set).
+int natnet_packet_pose(const std::uint8_t* data, int len, const NatNetOptions& o, natnet::Frame& scratch,
+                       PoseSample& out, const char** error);
 // Converts a NatNet rigid body to the z-up world frame.
 PoseSample natnet_to_pose(const natnet::RigidBody& b, bool y_up, std::uint64_t sequence);
 

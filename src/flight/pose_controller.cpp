@@ -74,7 +74,21 @@ void PoseController::update(const Eigen::Vector3d& p, const Eigen::Quaterniond& 
   p_prev_ = p;
   q_prev_ = q;
   have_prev_ = true;
+  control(p, q, t, dt);
+}
 
+void PoseController::update(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const Eigen::Vector3d& v,
+                            const Eigen::Vector3d& w, const PoseTarget& t, double dt) {
+  if (!(dt > 0) || !std::isfinite(dt)) dt = 1e-3;
+  v_ = v;
+  w_ = w;
+  p_prev_ = p;
+  q_prev_ = q;
+  have_prev_ = true;
+  control(p, q, t, dt);
+}
+
+void PoseController::control(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const PoseTarget& t, double dt) {
   const Eigen::Vector3d ep = t.position_m - p;
   const Eigen::Vector3d eR = rotation_vector(t.orientation * q.conjugate());
   // Integrals, each axis' contribution clamped to the integral limit.

@@ -41,12 +41,17 @@ class PoseController {
   void reset();
   // pose measured now; dt = time since the previous call (s).
   void update(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const PoseTarget& target, double dt_s);
+  // Same, with the velocity and world angular velocity given by a state
+  // estimator (flight/state_estimator.hpp) instead of differenced poses.
+  void update(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const Eigen::Vector3d& v_m_s,
+              const Eigen::Vector3d& w_rad_s, const PoseTarget& target, double dt_s);
   const Eigen::Vector3d& force_world() const { return F_; }
   const Eigen::Vector3d& torque_world() const { return M_; }
   const Eigen::Vector3d& velocity_estimate() const { return v_; }
   const Eigen::Vector3d& angular_velocity_estimate() const { return w_; }
 
  private:
+  void control(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const PoseTarget& target, double dt_s);
   PoseControllerGains g_;
   double m_, grav_;
   bool have_prev_ = false;

@@ -12,6 +12,7 @@ struct PoseSample {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();          // world, z up
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body -> world
   std::uint64_t sequence = 0;  // frame number from the source
+  double time_s = 0;           // the source's frame time (s; its own clock, e.g. Motive's), 0 = unknown
 };
 
 class PoseSource {

@@ -72,8 +72,15 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   pose_ = std::make_unique<SimPoseSource>(*plant_, o.pose);
   FlightLoopOptions lo = o.loop;
   lo.auto_arm = true;
-  loop_ = std::make_unique<FlightLoop>(airframe_, *alloc_, *pid_, *link_, *pose_, sp_, log_, lo);
   const double limit = o.max_duration_s > 0 ? o.max_duration_s : sp.duration_s() + 1.0;
+  if (o.use_mocap) {
+    sim::MocapOptions mo = o.mocap;
+    sim::validate(mo, "mocap");
+    if (mo.occlusion_start_s < 0) mo.occlusion_start_s = 0.5 * std::min(limit, sp.duration_s());
+    mocap_ = std::make_unique<SimMocapPoseSource>(*plant_, mo);
+  }
+  PoseSource& pose = mocap_ ? static_cast<PoseSource&>(*mocap_) : static_cast<PoseSource&>(*pose_);
+  loop_ = std::make_unique<FlightLoop>(airframe_, *alloc_, *pid_, *link_, pose, sp_, log_, lo);
   log_.reserve(std::size_t(limit * lo.rate_hz) + 16);
 }
 

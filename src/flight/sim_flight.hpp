@@ -10,6 +10,7 @@
 #include <string>
 
 #include "flight/flight_loop.hpp"
+#include "flight/sim_mocap_pose_source.hpp"
 #include "hardware/hardware_config.hpp"
 #include "sim/momav_plant.hpp"
 
@@ -50,6 +51,11 @@ struct SimFlightOptions {
   FlightLoopOptions loop;
   sim::PlantOptions plant;
   SimPoseOptions pose;
+  // Realistic motion capture (sim/mocap_model.hpp) through the NatNet
+  // pipeline instead of `pose` (issue 10). An occlusion with a negative start
+  // is put in the middle of the flight.
+  bool use_mocap = false;
+  sim::MocapOptions mocap;
   bool fast = true;
   double max_duration_s = 0;  // 0: the trajectory's duration + 1 s
 };
@@ -65,6 +71,7 @@ class SimFlight {
 
   sim::MomavPlant& plant() { return *plant_; }
   SimPoseSource& pose_source() { return *pose_; }
+  SimMocapPoseSource* mocap_pose_source() { return mocap_.get(); }  // null unless use_mocap
   FlightLoop& loop() { return *loop_; }
   FlightLog& log() { return log_; }
   const Airframe& airframe() const { return airframe_; }
@@ -81,6 +88,7 @@ class SimFlight {
   std::unique_ptr<Allocator> alloc_;
   std::unique_ptr<PoseController> pid_;
   std::unique_ptr<SimPoseSource> pose_;
+  std::unique_ptr<SimMocapPoseSource> mocap_;
   FlightLog log_;
   std::unique_ptr<FlightLoop> loop_;
   long ticks_ = 0;

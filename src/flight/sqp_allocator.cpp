@@ -1,9 +1,12 @@
 // The paper's SQP allocator and its guarded variant (flight/sqp_allocator.hpp).
 #include "flight/sqp_allocator.hpp"
 
+#include "flight/wrench_limiter.hpp"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace momav {
 
@@ -11,6 +14,7 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 SqpAllocator::SqpAllocator(const Airframe& airframe, const AllocatorSettings& settings)
     : model_(airframe, settings) {
+  if (airframe.mass_kg) hover_force_N_ = *airframe.mass_kg * airframe.gravity_m_s2;
   const int n = model_.arms();
   H_.resize(2 * n + 6, 2 * n + 6);
   K_.resize(2 * n + 6);
@@ -187,9 +191,26 @@ const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
     out_.iterations = 0;
     return out_;
   }
-  const Wrench t = body_wrench(in);
+  Wrench t = body_wrench(in);
   const double dt = in.dt_s;
   const bool input_ok = t.allFinite() && std::isfinite(dt) && dt > 0;
+
+  // A set-point the motors cannot produce is brought back inside
+  // (flight/wrench_limiter.hpp: the torque is kept first). Only when even the
+  // reference (gravity compensation) is out of reach does the solve count as
+  // a failure.
+  bool unproducible = false;
+  out_.wrench_limited = false;
+  if (input_ok) {
+    const Eigen::Vector3d Fref = in.orientation.conjugate() * Eigen::Vector3d(0, 0, hover_force_N_);
+    const LimitedWrench lw = limit_wrench(model_, t, Fref);
+    if (lw.limit != WrenchLimit::Inside) {
+      t = lw.wrench;
+      out_.wrench_limited = true;
+      ++stats_.limited;
+      unproducible = lw.limit == WrenchLimit::Unproducible;
+    }
+  }
 
   bool ok = input_ok;
   int iter = 0;
@@ -203,9 +224,12 @@ const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
       u_ = out_.throttle;
       a_ = out_.arm_angle_rad;
     }
+    u_start_ = u_;
+    a_start_ = a_;
     const bool paper = s.variant == SqpVariant::Paper;
     double O_prev = model_.objective(u_, a_, a_prev_, dt);
-    const double O_start = O_prev + 1e3 * model_.constraint(u_, a_, t).norm();
+    // The best valid iterate (wrench within tol_G, throttles in [0, 1]).
+    double best_O = std::numeric_limits<double>::infinity();
     ArmVector du, da;
     Vec6 dl;
     while (iter < s.max_iter) {
@@ -244,6 +268,12 @@ const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
         ok = false;
         break;
       }
+      if (!paper && Gn < s.tol_G && O < best_O && u_.minCoeff() >= 0.0 && u_.maxCoeff() <= 1.0) {
+        best_O = O;
+        u_best_ = u_;
+        a_best_ = a_;
+        lambda_best_ = lambda_;
+      }
       const double rel = O > 0 ? std::abs(O - O_prev) / O : std::abs(O - O_prev);
       if (rel < s.tol_O && Gn < s.tol_G) {
         converged = true;
@@ -251,50 +281,94 @@ const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
       }
       O_prev = O;
     }
+    const bool finite = u_.allFinite() && a_.allFinite() && lambda_.allFinite();
     out_.hit_max_iter = ok && !converged;
-    if (out_.hit_max_iter) {
-      ++stats_.max_iter_hits;
-      // Guarded: out of iterations is not a failure when the iterate can be
-      // made to meet the wrench exactly by the least-norm throttle
-      // correction at its arm angles (G is linear in u) with throttles
-      // inside [0, 1] and a lower objective than the start: the allocation is
-      // valid, just not yet optimal, and the next tick continues from it.
-      // The paper's variant falls back to the pseudoinverse, which restarts
-      // the optimization from scratch (and can turn an arm by ~180 degrees).
-      ok = !paper && restore_feasibility(t) && model_.objective(u_, a_, a_prev_, dt) < O_start;
-      if (ok) ++stats_.early_exits;
-    }
-    if (ok && (u_.minCoeff() < 0.0 || u_.maxCoeff() > 1.0)) ok = false;
-    if (!u_.allFinite() || !a_.allFinite() || !lambda_.allFinite()) {
+    if (out_.hit_max_iter) ++stats_.max_iter_hits;
+    const bool in_range = finite && u_.minCoeff() >= 0.0 && u_.maxCoeff() <= 1.0;
+    if (!paper && !(ok && converged && in_range)) {
+      // Guarded: out of iterations (or a converged iterate with a throttle
+      // outside [0, 1], or a singular direction) is not a failure while a
+      // valid allocation is at hand. Candidates: the best valid iterate, the
+      // last iterate and the start (the previous output) each made to meet
+      // the wrench exactly by the least-norm throttle correction at its arm
+      // angles (G is linear in u); the valid one with the lowest objective
+      // is returned, and the next tick continues from it. The paper's variant
+      // falls back to the pseudoinverse instead, which restarts the
+      // optimization from scratch (and can turn an arm by ~180 degrees).
+      double pick_O = best_O;
+      const bool have_best = std::isfinite(best_O);
+      if (finite) {
+        if (restore_feasibility(t)) {
+          const double O = model_.objective(u_, a_, a_prev_, dt);
+          if (O < pick_O) {
+            pick_O = O;
+            u_best_ = u_;
+            a_best_ = a_;
+            lambda_best_ = lambda_;
+          }
+        }
+      }
+      u_ = u_start_;
+      a_ = a_start_;
+      if (restore_feasibility(t)) {
+        const double O = model_.objective(u_, a_, a_prev_, dt);
+        if (O < pick_O) {
+          pick_O = O;
+          u_best_ = u_;
+          a_best_ = a_;
+          estimate_multipliers(dt);
+          lambda_best_ = lambda_;
+        }
+      }
+      ok = have_best || std::isfinite(pick_O);
+      if (ok) {
+        u_ = u_best_;
+        a_ = a_best_;
+        lambda_ = lambda_best_;
+        ++stats_.early_exits;
+      }
+    } else if (ok && !in_range) {
       ok = false;
-      ++stats_.nonfinite;
+    } else if (out_.hit_max_iter) {
+      ok = false;  // the paper's variant: a fallback
     }
+    if (!finite && !ok) ++stats_.nonfinite;
   } else {
     ++stats_.nonfinite;
     out_.hit_max_iter = false;
   }
+  if (unproducible) ok = false;
 
   out_.iterations = iter;
   if (ok) {
     consecutive_failures_ = 0;
     out_.status = AllocatorStatus::Converged;
   } else {
-    ++consecutive_failures_;
     ++stats_.fallbacks;
     out_.status = AllocatorStatus::Fallback;
+    bool counts = !input_ok || unproducible;  // towards max_fail
     if (input_ok) {
-      // The pseudoinverse answer, unwrapped against the previous output.
+      // The pseudoinverse answer, unwrapped against the previous output: exact
+      // for the (limited) wrench, so a valid allocation unless unproducible.
       const ArmVector ref = have_prev_ ? out_.arm_angle_rad : a_prev_;
       model_.pseudoinverse(t, have_history_ || have_prev_ ? &ref : nullptr, u_, a_);
       if (!u_.allFinite() || !a_.allFinite()) {
         u_.setZero();
         a_ = ref;
+        counts = true;
+      } else if (u_.maxCoeff() > 1.0 + 1e-9) {
+        counts = true;
       }
       estimate_multipliers(dt);
     } else {
       u_.setZero();
       if (have_prev_) a_ = out_.arm_angle_rad;
       lambda_.setZero();
+    }
+    if (counts) {
+      ++consecutive_failures_;
+    } else {
+      consecutive_failures_ = 0;
     }
     if (consecutive_failures_ >= s.max_fail) {
       fault_ = true;

@@ -7,7 +7,12 @@
 // ||G|| < tol_G, at most max_iter iterations. A failed solve (no convergence,
 // NaN, a throttle outside [0, 1]) is answered by the pseudoinverse
 // allocation; after max_fail consecutive failures the throttles are zero and
-// the fault is latched until reset().
+// the fault is latched until reset(). Issue 10: a set-point the motors cannot
+// produce is first brought back inside (flight/wrench_limiter.hpp, torque
+// kept first); the guarded variant answers a solve that runs out of
+// iterations with its best valid iterate; and only non-finite values or an
+// unproducible wrench count towards max_fail (a fallback to the exact
+// pseudoinverse allocation of a producible wrench is valid and does not).
 //
 // settings.variant selects the iteration:
 //   * Paper: Alg. 1 as written (full KKT matrix, PartialPivLU, alpha only);
@@ -70,6 +75,9 @@ class SqpAllocator final : public Allocator {
   bool fault_ = false;
   int consecutive_failures_ = 0;
   double rho_ = 0;  // l1 merit penalty parameter (guarded)
+  double hover_force_N_ = 0;  // m g: the reference force of wrench limiting (flight/wrench_limiter.hpp)
+  ArmVector u_start_, a_start_, u_best_, a_best_;  // start of the solve, best valid iterate
+  Eigen::Matrix<double, 6, 1> lambda_best_ = Eigen::Matrix<double, 6, 1>::Zero();
   // Work space (members, so a solve allocates nothing).
   ObjectiveDerivatives od_;
   ArmJacobian Gu_, Ga_, Gua_, Gaa_;

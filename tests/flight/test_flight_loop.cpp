@@ -3,6 +3,8 @@
 // a latched fault and a log line.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <cstring>
 
 #include "flight/sim_flight.hpp"
@@ -185,10 +187,33 @@ class JumpSetpoints final : public SetpointSource {
 };
 }  // namespace
 
-TEST(FlightFailsafe, AllocatorFaultAfterMaxFail) {
+// Issue 10: a set-point beyond the motors (the 50 m jump) is brought back
+// inside (torque kept, force scaled) and no longer faults; the allocator
+// fault is kept for a wrench that cannot be produced at all: an airframe file
+// of 100 kg (981 N > 6 x 13 N), which cannot even hover.
+TEST(FlightFailsafe, JumpBeyondTheMotorsIsLimitedNotAFault) {
   JumpSetpoints sp;
   SimFlightOptions opt;
   opt.airframe = test::geometry("momav");
+  opt.hardware = test::repo_dir() + "/configs/hardware/momav.yaml";
+  opt.max_duration_s = 0.8;
+  SimFlight f(opt, sp);
+  f.run();
+  EXPECT_EQ(f.loop().fault(), Fault::None);
+  EXPECT_GT(f.allocator().stats().limited, 0);
+}
+
+TEST(FlightFailsafe, AllocatorFaultAfterMaxFail) {
+  JumpSetpoints sp;
+  const std::string dir = test::temp_dir("flight_heavy");
+  {
+    std::ifstream in(test::geometry("momav"));
+    std::ofstream out(dir + "/heavy.yaml");
+    std::string line;
+    while (std::getline(in, line)) out << (line.rfind("mass_kg:", 0) == 0 ? std::string("mass_kg: 100.0") : line) << "\n";
+  }
+  SimFlightOptions opt;
+  opt.airframe = dir + "/heavy.yaml";
   opt.hardware = test::repo_dir() + "/configs/hardware/momav.yaml";
   SimFlight f(opt, sp);
   f.run();
@@ -196,9 +221,9 @@ TEST(FlightFailsafe, AllocatorFaultAfterMaxFail) {
   double t_fault = -1;
   for (const auto& r : f.log().rows())
     if (t_fault < 0 && r.state == std::uint8_t(ArmState::Faulted)) t_fault = r.t_s;
-  // max_fail = 4 consecutive failures: the 4th tick after the jump at most (ticks 0.500..0.512).
-  EXPECT_GE(t_fault, 0.5);
-  EXPECT_LE(t_fault, 0.5 + 3 * 0.004 + 1e-9);
+  // max_fail = 4 consecutive failures from the first armed tick (t = 0): the 4th tick.
+  EXPECT_GE(t_fault, 0.0);
+  EXPECT_LE(t_fault, 3 * 0.004 + 1e-9);
   std::uint8_t buf[64];
   ASSERT_EQ(f.plant().bus().last_write(0x09, buf), 24);
   for (int k = 0; k < 24; ++k) EXPECT_EQ(buf[k], 0);

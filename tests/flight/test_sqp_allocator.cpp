@@ -150,25 +150,47 @@ TEST_P(SqpAllocatorTest, NoHeapAllocationPerSolve) {
   EXPECT_EQ(test::heap_allocations() - before, 0);
 }
 
-// A request beyond the motors' capacity (6 x 13 N < 300 N) cannot be met
-// with throttles in [0, 1]: every solve fails, is answered by the (clamped)
-// pseudoinverse, and after max_fail consecutive failures the throttles are cut.
+// A request beyond the motors' capacity (6 x 13 N < 300 N) is brought back
+// inside (issue 10: torque kept, the force scaled back towards hover): a valid
+// allocation, no fallback, no fault. Only when even hovering is out of reach
+// (a 100 kg airframe: 981 N) is the wrench unproducible: every solve fails, is
+// answered by the (clamped) pseudoinverse, and after max_fail consecutive
+// failures the throttles are cut.
 TEST_P(SqpAllocatorTest, FailedSolvesFallBackThenFaultAfterMaxFail) {
   const AllocatorSettings s = with_variant(settings);
-  SqpAllocator sqp(af, s);
-  PinvAllocator pinv(af, s);
+  {
+    SqpAllocator sqp(af, s);
+    EXPECT_EQ(sqp.allocate(hover(0, 0, 0)).status, AllocatorStatus::Converged);
+    AllocatorInput too_much = hover(0, 0, 0);
+    too_much.force_world_N.z() = 300.0;
+    for (int k = 0; k < 3 * s.max_fail; ++k) {
+      const AllocatorOutput& o = sqp.allocate(too_much);
+      EXPECT_FALSE(o.fault);
+      EXPECT_TRUE(o.wrench_limited);
+      EXPECT_LE(o.throttle.maxCoeff(), 1.0);
+      // At most the motors' 6 x 13 N, at least well above hover.
+      const WrenchMap drag(af, {true});
+      const Wrench w = drag.actuator_wrench(o.throttle, o.arm_angle_rad);
+      EXPECT_LE(w.head<3>().norm(), 6 * 13.0 + 1e-6);
+      EXPECT_GT(w.z(), 1.5 * weight());
+      EXPECT_LT(w.tail<3>().norm(), 0.01);  // the torque (0) is kept
+    }
+    EXPECT_EQ(sqp.stats().faults, 0);
+  }
+  Airframe heavy = af;
+  heavy.mass_kg = 100.0;
+  SqpAllocator sqp(heavy, s);
+  PinvAllocator pinv(heavy, s);
   EXPECT_EQ(sqp.allocate(hover(0, 0, 0)).status, AllocatorStatus::Converged);
   pinv.allocate(hover(0, 0, 0));
   AllocatorInput too_much = hover(0, 0, 0);
-  too_much.force_world_N.z() = 300.0;
+  too_much.force_world_N.z() = 981.0;
   for (int k = 0; k < s.max_fail - 1; ++k) {
     const AllocatorOutput& o = sqp.allocate(too_much);
     EXPECT_EQ(o.status, AllocatorStatus::Fallback);
     EXPECT_FALSE(o.fault);
     EXPECT_EQ(o.consecutive_failures, k + 1);
     EXPECT_LE(o.throttle.maxCoeff(), 1.0);
-    const AllocatorOutput& p = pinv.allocate(too_much);
-    EXPECT_LT((o.throttle - p.throttle).cwiseAbs().maxCoeff(), 1e-12);  // the pseudoinverse answer
   }
   const AllocatorOutput& o = sqp.allocate(too_much);
   EXPECT_EQ(o.status, AllocatorStatus::Fault);
@@ -180,7 +202,8 @@ TEST_P(SqpAllocatorTest, FailedSolvesFallBackThenFaultAfterMaxFail) {
   sqp.reset();
   EXPECT_FALSE(sqp.fault());
   EXPECT_EQ(sqp.stats().fallbacks, 0);
-  EXPECT_EQ(sqp.allocate(hover(0, 0, 0)).status, AllocatorStatus::Converged);
+  too_much.force_world_N.z() = 100.0;  // producible again
+  EXPECT_FALSE(sqp.allocate(too_much).fault);
 }
 
 TEST_P(SqpAllocatorTest, NonFiniteRequestNeverGivesNonFiniteOrOutOfRangeThrottles) {
