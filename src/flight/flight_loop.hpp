@@ -19,6 +19,7 @@
 #include "flight/pose_source.hpp"
 #include "flight/setpoint_source.hpp"
 #include "flight/tick_observer.hpp"
+#include "flight/state_estimator.hpp"
 #include "hardware/momav_link.hpp"
 
 namespace momav {
@@ -32,6 +33,9 @@ struct FlightLoopOptions {
   double watchdog_window_s = 2.0;
   bool auto_arm = false;         // arm once, as soon as allowed (simulation, tests)
   bool poll_interrupt = true;    // treat io::interrupted() as a fault (SIGINT/SIGTERM)
+  // Pose -> velocity estimation for the PID (issue 10). Difference = the
+  // PID's own differencing of successive ticks' poses (the old behaviour).
+  StateEstimatorOptions estimator{};
 };
 
 class FlightLoop {
@@ -58,6 +62,7 @@ class FlightLoop {
   double armed_time_s() const { return t_armed_; }
   // Optional: called once per tick with the tick's row (telemetry); nullptr = none.
   void set_tick_observer(TickObserver* observer) { observer_ = observer; }
+  const StateEstimator& estimator() const { return est_; }
 
   double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
 
@@ -79,6 +84,7 @@ class FlightLoop {
   bool arm_requested_ = false;
   bool ever_armed_ = false;
 
+  StateEstimator est_;
   PoseSample pose_sample_;
   bool have_pose_ = false;
   double last_pose_t_ = -1e9, last_tick_t_ = -1e9, t_armed_ = 0, t_fault_ = 0;
