@@ -53,3 +53,15 @@ allocator:
 pose_controller:
   orientation: {P: 1.80, I: 3.60, D: 0.25, integral_limit_Nm: 0.8}
   position: {P: 100, I: 200, D: 18, integral_limit_N: 10}
+# Landing legs for the simulator's ground contact (sim/ground_contact.hpp).
+# The reference gives no landing gear: assumed three legs below the lower arms
+# (1, 3, 5), tips 0.22 m below the body origin; stiffness, damping and friction
+# chosen for a firm, well-damped stand (not measured).
+ground_contact:
+  legs_m:
+    - [0.0772, 0.1336, -0.22]
+    - [-0.1543, 0.0000, -0.22]
+    - [0.0772, -0.1336, -0.22]
+  stiffness_N_m: 5000
+  damping_N_s_m: 80
+  friction: 0.5

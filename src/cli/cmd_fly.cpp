@@ -13,6 +13,8 @@
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
 #include "flight/natnet_pose_source.hpp"
+#include "flight/remote_radio.hpp"
+#include "flight/remote_script.hpp"
 #include "flight/sim_flight.hpp"
 #include "flight/udp_pose_source.hpp"
 #include "hardware/linux_i2c_bus.hpp"
@@ -34,6 +36,7 @@ struct Args {
   std::string pose = "natnet", natnet_version = "4.1", natnet_group = "239.255.42.99", natnet_interface = "0.0.0.0";
   int natnet_port = 1511, rigid_body_id = 1, udp_port = 5005;
   bool natnet_y_up = false;
+  std::string remote, remote_config = "configs/remote/taranis.yaml", remote_script, link_loss;
 };
 
 void print_line(const char* line, void*) { std::fprintf(stderr, "momav fly: %s\n", line); }
@@ -78,7 +81,28 @@ std::unique_ptr<SetpointSource> make_setpoints(const Args& a) {
       SetpointTrajectory(parse_trajectory_kind(a.trajectory, "--trajectory"), trajectory_options(a)));
 }
 
-int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s) {
+nlohmann::json outcome_json(const FlightOutcome& o) {
+  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  nlohmann::json rej = nlohmann::json::array();
+  for (const auto& r : o.arming_rejections) rej.push_back({{"t_s", r.t_s}, {"reason", r.reason}, {"detail", r.detail}});
+  return {{"arming_rejections", rej},
+          {"armed_at_s", opt(o.armed_at_s)},
+          {"takeoff_at_s", opt(o.takeoff_at_s)},
+          {"max_height_m", o.max_height_m},
+          {"landed", o.landed},
+          {"touchdown_speed_m_s", opt(o.touchdown_speed_m_s)},
+          {"link_losses", o.link_losses},
+          {"failsafe", o.failsafe ? nlohmann::json(*o.failsafe) : nlohmann::json(nullptr)},
+          {"wrench_rejections", o.wrench_rejections}};
+}
+
+RemoteConfig remote_config(const Args& a) {
+  RemoteConfig c = load_remote_config(io::resolve_data_file(a.remote_config, "configs/remote", ".yaml"));
+  if (!a.link_loss.empty()) c.link_loss = parse_link_loss_reaction(a.link_loss, "", "--link-loss");
+  return c;
+}
+
+int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s, const FlightOutcome& outcome) {
   std::string path;
   if (!a.no_log) {
     const auto parent = std::filesystem::path(a.log).parent_path();
@@ -88,6 +112,7 @@ int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s) {
   }
   nlohmann::json j = summary(log, fault, path);
   j["wall_time_s"] = wall_s;
+  j.update(outcome_json(outcome));
   if (a.json) {
     print_json(j);
   } else {
@@ -96,11 +121,20 @@ int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s) {
                              p.sigma, p.p90, p.max)
               << fmt::format("orientation error: mean {:.2f} deg, sigma {:.2f} deg, P90 {:.2f} deg, max {:.2f} deg\n",
                              o.mean, o.sigma, o.p90, o.max)
-              << fmt::format("fault: {}\n", to_string(fault));
+              << fmt::format("fault: {}\n", to_string(fault))
+              << fmt::format("armed at: {}, take-off at: {}, max height {:.2f} m, landed: {}, touchdown {}, "
+                             "link losses {}, failsafe: {}\n",
+                             outcome.armed_at_s ? fmt::format("{:.2f} s", *outcome.armed_at_s) : "never",
+                             outcome.takeoff_at_s ? fmt::format("{:.2f} s", *outcome.takeoff_at_s) : "never",
+                             outcome.max_height_m, outcome.landed ? "yes" : "no",
+                             outcome.touchdown_speed_m_s ? fmt::format("{:.2f} m/s", *outcome.touchdown_speed_m_s) : "-",
+                             outcome.link_losses, outcome.failsafe ? *outcome.failsafe : "none");
+    for (const auto& r : outcome.arming_rejections)
+      std::cout << fmt::format("arming rejected at {:.2f} s: {}: {}\n", r.t_s, r.reason, r.detail);
     if (!path.empty()) std::cout << "log written to " << path << "\n";
   }
   if (fault == Fault::Signal) return kExitInterrupted;
-  return fault == Fault::None ? kExitOk : kExitAnswerNo;
+  return fault == Fault::None && !outcome.failsafe ? kExitOk : kExitAnswerNo;
 }
 
 void run_sim(const Args& a) {
@@ -123,12 +157,30 @@ void run_sim(const Args& a) {
     throw InputError("", "--pose-latency-ms", fmt::format("at most {} control periods", SimPoseSource::kMaxLatencyTicks));
   o.pose.noise_position_m = a.pose_noise_mm * 1e-3;
   o.pose.noise_angle_rad = a.pose_noise_deg * M_PI / 180.0;
+  o.start_on_ground = true;
+  // A transmitter: a script (simulated) or a real one on a serial port flying the simulation.
+  std::unique_ptr<RemoteConfig> rc;
+  std::unique_ptr<RemoteScript> script;
+  std::unique_ptr<RadioSource> radio;
+  if (!a.remote_script.empty() || !a.remote.empty()) {
+    rc = std::make_unique<RemoteConfig>(remote_config(a));
+    if (!a.remote_script.empty()) {
+      script = std::make_unique<RemoteScript>(load_remote_script(a.remote_script));
+      radio = std::make_unique<ScriptedRadio>(*script);
+      if (!(o.max_duration_s > 0)) o.max_duration_s = script->end_s();
+    } else {
+      radio = std::make_unique<SbusRadio>(a.remote, *rc);
+      if (!(o.max_duration_s > 0)) o.max_duration_s = 600.0;
+    }
+    o.remote = rc.get();
+    o.radio = radio.get();
+  }
   SimFlight f(o, *sp);
   f.log().set_sink(print_line, nullptr);
   const auto w0 = std::chrono::steady_clock::now();
   f.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-  set_exit_status(finish(a, f.log(), f.loop().fault(), wall));
+  set_exit_status(finish(a, f.log(), f.loop().fault(), wall, f.outcome()));
 }
 
 // Reads "arm" / "disarm" lines from stdin without blocking.
@@ -181,25 +233,38 @@ void run_hardware(const Args& a) {
   const double limit = a.duration > 0 ? a.duration : sp->duration_s() + 600.0;
   log.reserve(std::size_t(limit * a.rate) + 16);
   FlightLoop loop(af, *alloc, pid, link, *pose, *sp, log, lo);
+  // The transmitter: arming by its switch, set-points from its sticks (stdin arm/disarm is off).
+  std::unique_ptr<RemoteConfig> rc;
+  std::unique_ptr<SbusRadio> radio;
+  std::unique_ptr<OperatorLogic> op;
+  if (!a.remote.empty()) {
+    rc = std::make_unique<RemoteConfig>(remote_config(a));
+    radio = std::make_unique<SbusRadio>(a.remote, *rc);
+    op = std::make_unique<OperatorLogic>(*rc, *radio);
+    loop.set_operator(op.get());
+  }
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   auto now_s = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   if (!loop.start(now_s())) {
     loop.shutdown();
-    set_exit_status(finish(a, log, loop.fault(), now_s()));
+    set_exit_status(finish(a, log, loop.fault(), now_s(), flight_outcome(log, loop, op.get())));
     return;
   }
-  std::fprintf(stderr, "momav fly: type 'arm' or 'disarm' and Enter; Ctrl-C stops (throttle 0)\n");
+  if (op)
+    std::fprintf(stderr, "momav fly: arm with the transmitter's arm switch (sticks nominal); Ctrl-C stops (throttle 0)\n");
+  else
+    std::fprintf(stderr, "momav fly: type 'arm' or 'disarm' and Enter; Ctrl-C stops (throttle 0)\n");
   const auto period = std::chrono::duration<double>(1.0 / a.rate);
   auto next = clock::now();
   while (now_s() < limit) {
-    poll_stdin(loop);
+    if (!op) poll_stdin(loop);
     if (!loop.tick(now_s()) || loop.fault() == Fault::Signal) break;
     next += std::chrono::duration_cast<clock::duration>(period);
     std::this_thread::sleep_until(next);
   }
   loop.shutdown();
-  set_exit_status(finish(a, log, loop.fault(), now_s()));
+  set_exit_status(finish(a, log, loop.fault(), now_s(), flight_outcome(log, loop, op.get())));
 }
 
 void run(const Args& a) {
@@ -210,6 +275,12 @@ void run(const Args& a) {
   if (a.duration < 0 || !std::isfinite(a.duration)) throw InputError("", "--duration", "must be >= 0");
   if (a.rest < 0 || !std::isfinite(a.rest)) throw InputError("", "--rest", "must be >= 0");
   if (a.sim == !a.bus.empty()) throw InputError("", "--sim/--bus", "give exactly one of --sim or --bus /dev/i2c-N");
+  if (!a.remote_script.empty() && !a.sim) throw InputError("", "--remote-script", "only with --sim");
+  if (!a.remote_script.empty() && !a.remote.empty())
+    throw InputError("", "--remote/--remote-script", "give one transmitter, not both");
+  if (a.arm && (!a.remote.empty() || !a.remote_script.empty()))
+    throw InputError("", "--arm", "with a transmitter, arming is by its arm switch only");
+  if (!a.link_loss.empty()) parse_link_loss_reaction(a.link_loss, "", "--link-loss");
   if (a.sim)
     run_sim(a);
   else
@@ -251,6 +322,12 @@ void setup(CLI::App& parent) {
   c->add_option("--rigid-body-id", a->rigid_body_id, "Motive rigid body id of the drone")->capture_default_str();
   c->add_flag("--natnet-y-up", a->natnet_y_up, "Motive streams Y up (convert to Z up)");
   c->add_option("--udp-port", a->udp_port, "port of the simple pose datagram (--pose udp)")->capture_default_str();
+  c->add_option("--remote", a->remote, "radio transmitter: SBUS serial device, e.g. /dev/ttyUSB0 (arming by switch)");
+  c->add_option("--remote-config", a->remote_config, "remote file: channels, ranges, smoothing, limits")
+      ->capture_default_str();
+  c->add_option("--remote-script", a->remote_script,
+                "simulation: scripted transmitter, CSV t_s,ch0,...,ch15,link (values in [0, 1])");
+  c->add_option("--link-loss", a->link_loss, "reaction to a lost radio link: land | cut (default: the remote file's)");
   c->callback([a] { run(*a); });
 }
 

@@ -139,7 +139,7 @@ Airframe parse_airframe(const std::string& text, const std::string& origin) {
   // Sections read by other layers (flight allocator, pose controller, rendering) are allowed here.
   check_keys(c, root,
              {"name", "description", "mass_kg", "inertia_kg_m2", "gravity_m_s2", "motor", "arms", "allocator",
-              "pose_controller", "flight", "render"},
+              "pose_controller", "flight", "render", "ground_contact"},
              "");
   Airframe a;
   a.source_file = origin;

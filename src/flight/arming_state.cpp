@@ -20,6 +20,7 @@ const char* to_string(Fault f) {
     case Fault::Watchdog: return "watchdog";
     case Fault::LowBattery: return "low_battery";
     case Fault::Signal: return "signal";
+    case Fault::RadioLinkLost: return "radio_link_lost";
   }
   return "?";
 }

@@ -16,6 +16,7 @@ enum class Fault : std::uint8_t {
   Watchdog,        // a controller raised its watchdog flag repeatedly
   LowBattery,      // battery below the set voltage
   Signal,          // SIGINT / SIGTERM
+  RadioLinkLost,   // radio link lost with the link-loss reaction "cut" (operator_logic.hpp)
 };
 const char* to_string(ArmState s);
 const char* to_string(Fault f);

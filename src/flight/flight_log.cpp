@@ -52,14 +52,16 @@ void FlightLog::event(double t, const char* text) {
 ErrorStats FlightLog::position_error() const {
   std::vector<double> v;
   for (const auto& r : rows_)
-    if (r.state == std::uint8_t(ArmState::Armed)) v.push_back(r.position_error_mm);
+    if (r.state == std::uint8_t(ArmState::Armed) && r.t_s >= window_from_s_ && r.t_s <= window_to_s_)
+      v.push_back(r.position_error_mm);
   return error_stats(std::move(v));
 }
 
 ErrorStats FlightLog::orientation_error() const {
   std::vector<double> v;
   for (const auto& r : rows_)
-    if (r.state == std::uint8_t(ArmState::Armed)) v.push_back(r.orientation_error_deg);
+    if (r.state == std::uint8_t(ArmState::Armed) && r.t_s >= window_from_s_ && r.t_s <= window_to_s_)
+      v.push_back(r.orientation_error_deg);
   return error_stats(std::move(v));
 }
 

@@ -50,9 +50,14 @@ class FlightLog {
   const char* event_text(int k) const { return events_[k].data(); }
   long dropped_rows() const { return dropped_; }
 
-  // Over the rows where the drone was armed.
+  // Over the rows where the drone was armed (and within the error window, if set).
   ErrorStats position_error() const;
   ErrorStats orientation_error() const;
+  // Restricts the error statistics to t in [from, to] (e.g. a trajectory between take-off and landing).
+  void set_error_window(double from_s, double to_s) {
+    window_from_s_ = from_s;
+    window_to_s_ = to_s;
+  }
   SingularityPeaks singularity_peaks(double threshold = 0.98, double window_s = 0.5) const;
   // CSV with a header line (docs/flight.md), written atomically.
   void write_csv(const std::string& path) const;
@@ -68,6 +73,7 @@ class FlightLog {
   std::array<std::array<char, kEventChars>, kMaxEvents> events_{};
   int n_events_ = 0;
   long dropped_ = 0;
+  double window_from_s_ = -1e300, window_to_s_ = 1e300;
   Sink sink_ = nullptr;
   void* sink_user_ = nullptr;
 };

@@ -56,6 +56,18 @@ bool FlightLoop::start(double now) {
   return arming_.fault() == Fault::None;
 }
 
+void FlightLoop::arm_now(double now) {
+  t_armed_ = now;
+  if (t_first_armed_ < 0) t_first_armed_ = now;
+  z_armed_ = pose_sample_.position_m.z();
+  ever_armed_ = true;
+  pid_.reset();
+  ArmVector a(af_.arm_count());
+  for (int i = 0; i < af_.arm_count(); ++i) a[i] = hw_.arm_position_rad[i];
+  alloc_.reset(a);
+  log_.event(now, "armed");
+}
+
 void FlightLoop::request_arm() { arm_requested_ = true; }
 
 void FlightLoop::request_disarm() {
@@ -105,16 +117,10 @@ bool FlightLoop::tick(double now) {
   }
 
   // Arming.
-  if ((arm_requested_ || (o_.auto_arm && !ever_armed_)) && arming_.state() == ArmState::Disarmed && !done_) {
-    if (arming_.request_arm(fresh)) {
-      t_armed_ = now;
-      ever_armed_ = true;
-      pid_.reset();
-      ArmVector a(af_.arm_count());
-      for (int i = 0; i < af_.arm_count(); ++i) a[i] = hw_.arm_position_rad[i];
-      alloc_.reset(a);
-      log_.event(now, "armed");
-    }
+  if (op_) {
+    operator_tick(now, dt, fresh);
+  } else if ((arm_requested_ || (o_.auto_arm && !ever_armed_)) && arming_.state() == ArmState::Disarmed && !done_) {
+    if (arming_.request_arm(fresh)) arm_now(now);
   }
 
   // Control.
@@ -122,9 +128,18 @@ bool FlightLoop::tick(double now) {
   FlightLogRow row;
   if (arming_.armed()) {
     const double tt = now - t_armed_;
-    sp = sp_.at(tt);
+    sp = op_ ? operator_setpoint() : sp_.at(tt);
     PoseTarget target{sp.position_m, sp.orientation, sp.velocity_m_s, sp.angular_velocity_rad_s};
+    pid_.set_integral_active(!o_.gate_integrals_by_height ||
+                             pose_sample_.position_m.z() > z_armed_ + pid_.gains().integral_min_height_m);
     pid_.update(pose_sample_.position_m, pose_sample_.orientation, target, dt);
+    if (pid_.wrench_limited() && !wrench_prev_) {
+      ++wrench_rejections_;
+      std::snprintf(d, sizeof d, "wrench set-point beyond %.1f N / %.2f N m rejected: clamped to the limits",
+                    pid_.gains().max_force_N, pid_.gains().max_torque_Nm);
+      log_.event(now, d);
+    }
+    wrench_prev_ = pid_.wrench_limited();
     AllocatorInput in;
     in.orientation = pose_sample_.orientation;
     in.force_world_N = pid_.force_world();
@@ -143,7 +158,7 @@ bool FlightLoop::tick(double now) {
         arm_sp_[i] = out.arm_angle_rad[i];
       }
     }
-    if (tt >= sp_.duration_s()) {
+    if (!op_ && tt >= sp_.duration_s()) {
       arming_.request_disarm();
       done_ = true;
       log_.event(now, "trajectory complete; disarmed");
@@ -156,7 +171,8 @@ bool FlightLoop::tick(double now) {
 
   // Battery and watchdog.
   if (arming_.fault() != Fault::I2cFailure) {
-    if (hw_.motor.voltage_V < o_.min_battery_V) {
+    // With a transmitter, a low battery while disarmed only blocks arming (operator_arming.hpp).
+    if (hw_.motor.voltage_V < o_.min_battery_V && (!op_ || arming_.armed())) {
       if (low_battery_since_ < 0) low_battery_since_ = now;
       if (now - low_battery_since_ >= o_.low_battery_hold_s - 1e-9) {
         std::snprintf(d, sizeof d, "battery %.2f V below %.2f V", hw_.motor.voltage_V, o_.min_battery_V);

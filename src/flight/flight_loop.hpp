@@ -31,7 +31,12 @@ struct FlightLoopOptions {
   double watchdog_window_s = 2.0;
   bool auto_arm = false;         // arm once, as soon as allowed (simulation, tests)
   bool poll_interrupt = true;    // treat io::interrupted() as a fault (SIGINT/SIGTERM)
+  // Integrals only above the arming height + pose_controller.integral_min_height_m
+  // (off for simulated flights that start in the air).
+  bool gate_integrals_by_height = true;
 };
+
+class OperatorLogic;
 
 class FlightLoop {
  public:
@@ -55,6 +60,11 @@ class FlightLoop {
   const hw::HardwareState& hardware_state() const { return hw_; }
   const hw::ArmArray& commanded_throttle() const { return throttle_; }
   double armed_time_s() const { return t_armed_; }
+  // Radio operation (operator_logic.hpp): arming by switch, set-points from the
+  // sticks, link-loss reaction; `setpoints` is then not used. Before start().
+  void set_operator(OperatorLogic* op) { op_ = op; }
+  double first_armed_time_s() const { return t_first_armed_; }  // -1: never armed
+  int wrench_rejections() const { return wrench_rejections_; }
 
   double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
 
@@ -63,6 +73,9 @@ class FlightLoop {
   void check_link(const hw::LinkError& e, double now);
   void write_outputs(double now);
   void cut(double now);
+  void arm_now(double now);
+  void operator_tick(double now, double dt, bool pose_fresh);  // flight_loop_operator.cpp
+  Setpoint operator_setpoint() const;
 
   const Airframe& af_;
   Allocator& alloc_;
@@ -88,6 +101,10 @@ class FlightLoop {
   hw::ArmArray throttle_{}, arm_sp_{};
   bool have_arm_sp_ = false;
   bool done_ = false;
+  OperatorLogic* op_ = nullptr;
+  double z_armed_ = 0, t_first_armed_ = -1;
+  int wrench_rejections_ = 0;
+  bool wrench_prev_ = false;
 };
 
 }  // namespace momav

@@ -47,6 +47,10 @@ PoseControllerGains load_pose_controller_gains(const std::string& path) {
   read(pc["position"]["I"], "pose_controller.position.I", g.position.I);
   read(pc["position"]["D"], "pose_controller.position.D", g.position.D);
   read(pc["position"]["integral_limit_N"], "pose_controller.position.integral_limit_N", g.position.integral_limit);
+  read(pc["integral_saturation_s"], "pose_controller.integral_saturation_s", g.integral_saturation_s);
+  read(pc["integral_min_height_m"], "pose_controller.integral_min_height_m", g.integral_min_height_m);
+  read(pc["max_force_N"], "pose_controller.max_force_N", g.max_force_N);
+  read(pc["max_torque_Nm"], "pose_controller.max_torque_Nm", g.max_torque_Nm);
   return g;
 }
 
@@ -60,6 +64,7 @@ void PoseController::reset() {
   w_.setZero();
   int_p_.setZero();
   int_R_.setZero();
+  limited_ = false;
   F_ = Eigen::Vector3d(0, 0, m_ * grav_);
   M_.setZero();
 }
@@ -80,12 +85,34 @@ void PoseController::update(const Eigen::Vector3d& p, const Eigen::Quaterniond& 
   // Integrals, each axis' contribution clamped to the integral limit.
   const double lp = g_.position.I > 0 ? g_.position.integral_limit / g_.position.I : 0;
   const double lR = g_.orientation.I > 0 ? g_.orientation.integral_limit / g_.orientation.I : 0;
-  int_p_ = (int_p_ + ep * dt).cwiseMax(-lp).cwiseMin(lp);
-  int_R_ = (int_R_ + eR * dt).cwiseMax(-lR).cwiseMin(lR);
+  if (integral_active_) {
+    // Rate limit: from 0 to the limit in no less than integral_saturation_s.
+    const double T = g_.integral_saturation_s;
+    const double sp = T > 0 ? lp * dt / T : 1e300, sR = T > 0 ? lR * dt / T : 1e300;
+    int_p_ = (int_p_ + (ep * dt).cwiseMax(-sp).cwiseMin(sp)).cwiseMax(-lp).cwiseMin(lp);
+    int_R_ = (int_R_ + (eR * dt).cwiseMax(-sR).cwiseMin(sR)).cwiseMax(-lR).cwiseMin(lR);
+  }
 
-  F_ = Eigen::Vector3d(0, 0, m_ * grav_) + g_.position.P * ep + g_.position.I * int_p_ +
-       g_.position.D * (t.velocity_m_s - v_);
+  Eigen::Vector3d f = g_.position.P * ep + g_.position.I * int_p_ + g_.position.D * (t.velocity_m_s - v_);
   M_ = g_.orientation.P * eR + g_.orientation.I * int_R_ + g_.orientation.D * (t.angular_velocity_rad_s - w_);
+  // Wrench set-point limits (without the weight; -Z unlimited, for take-off and landing).
+  const double fl = g_.max_force_N, tl = g_.max_torque_Nm;
+  limited_ = std::abs(f.x()) > fl || std::abs(f.y()) > fl || f.z() > fl || M_.cwiseAbs().maxCoeff() > tl;
+  if (limited_) {
+    f.x() = std::clamp(f.x(), -fl, fl);
+    f.y() = std::clamp(f.y(), -fl, fl);
+    f.z() = std::min(f.z(), fl);
+    M_ = M_.cwiseMax(-tl).cwiseMin(tl);
+  }
+  F_ = Eigen::Vector3d(0, 0, m_ * grav_) + f;
+}
+
+void PoseController::preview(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const PoseTarget& t,
+                             Eigen::Vector3d& force, Eigen::Vector3d& torque) const {
+  const Eigen::Vector3d ep = t.position_m - p;
+  const Eigen::Vector3d eR = rotation_vector(t.orientation * q.conjugate());
+  force = g_.position.P * ep + g_.position.I * int_p_ + g_.position.D * (t.velocity_m_s - v_);
+  torque = g_.orientation.P * eR + g_.orientation.I * int_R_ + g_.orientation.D * (t.angular_velocity_rad_s - w_);
 }
 
 }  // namespace momav

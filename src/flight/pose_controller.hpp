@@ -6,8 +6,14 @@
 // e_p = p_sp - p; e_R = rotation vector of q_sp q^-1 (world frame); the
 // velocity and angular velocity come from differencing successive poses
 // (first-order low-pass, derivative_cutoff_hz). Each axis' integral term is
-// clamped to the integral limit (0.8 Nm, 10 N). Gains from the airframe
-// file's pose_controller: section. No allocation.
+// clamped to the integral limit (0.8 Nm, 10 N) and rate-limited so that it
+// takes at least integral_saturation_s (4 s) to saturate; the flight loop
+// runs the integrals only above integral_min_height_m (0.30 m) over the
+// arming height (set_integral_active). A wrench set-point beyond max_force_N
+// (10 N, except -Z) or max_torque_Nm (1.5 N m, per axis), counted without the
+// weight m g, is rejected: the output is clamped to the limits and
+// wrench_limited() tells. Gains from the airframe file's pose_controller:
+// section. No allocation.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
@@ -22,6 +28,9 @@ struct PoseControllerGains {
   PidGains orientation{1.80, 3.60, 0.25, 0.8};
   PidGains position{100, 200, 18, 10};
   double derivative_cutoff_hz = 40.0;
+  double integral_saturation_s = 4.0;  // 0: no rate limit
+  double integral_min_height_m = 0.30;
+  double max_force_N = 10.0, max_torque_Nm = 1.5;
 };
 
 // Reads `pose_controller:` of an airframe file; absent keys keep the defaults
@@ -45,11 +54,22 @@ class PoseController {
   const Eigen::Vector3d& torque_world() const { return M_; }
   const Eigen::Vector3d& velocity_estimate() const { return v_; }
   const Eigen::Vector3d& angular_velocity_estimate() const { return w_; }
+  const PoseControllerGains& gains() const { return g_; }
+  // Integrals run only while active (the flight loop: above the arming height + 0.30 m).
+  void set_integral_active(bool on) { integral_active_ = on; }
+  bool integral_active() const { return integral_active_; }
+  Eigen::Vector3d integral_force() const { return g_.position.I * int_p_; }
+  Eigen::Vector3d integral_torque() const { return g_.orientation.I * int_R_; }
+  // True when the last update's wrench set-point was beyond the limits (and clamped).
+  bool wrench_limited() const { return limited_; }
+  // The wrench set-point without the weight that update() would give now, without changing any state.
+  void preview(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const PoseTarget& target, Eigen::Vector3d& force,
+               Eigen::Vector3d& torque) const;
 
  private:
   PoseControllerGains g_;
   double m_, grav_;
-  bool have_prev_ = false;
+  bool have_prev_ = false, integral_active_ = true, limited_ = false;
   Eigen::Vector3d p_prev_, v_, w_, int_p_, int_R_, F_, M_;
   Eigen::Quaterniond q_prev_;
 };

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include "core/rotation.hpp"
 #include "flight/pinv_allocator.hpp"
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
@@ -57,7 +58,16 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   const Setpoint s0 = sp.at(0.0);
   po.initial.position_m = s0.position_m;
   po.initial.orientation = s0.orientation;
-  {
+  po.ground = sim::load_ground_contact(af_path);
+  if (o.radio && !o.start_on_ground) throw InputError("", "radio", "a radio-operated simulated flight starts on the ground");
+  if (o.start_on_ground) {
+    if (!po.ground) throw InputError(af_path, "ground_contact", "missing (needed to start on the ground)");
+    // Resting level on the legs, body origin at z = 0 (ground_contact.hpp), arms at rest (angle 0).
+    const double yaw = euler_zyx(s0.orientation.toRotationMatrix())[2];
+    po.initial.position_m = o.radio ? Eigen::Vector3d::Zero() : Eigen::Vector3d(s0.position_m.x(), s0.position_m.y(), 0);
+    po.initial.orientation = o.radio ? Eigen::Quaterniond::Identity() : quaternion_zyx(0, 0, yaw);
+    po.initial_arm_angle_rad.fill(0.0);
+  } else {
     PinvAllocator pinv(airframe_, settings);
     AllocatorInput in;
     in.orientation = s0.orientation;
@@ -65,15 +75,27 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
     const AllocatorOutput& out = pinv.allocate(in);
     for (int i = 0; i < hw::kMomavArms && i < airframe_.arm_count(); ++i) po.initial_arm_angle_rad[i] = out.arm_angle_rad[i];
   }
+  const SetpointSource* flown = &sp;
+  if (o.start_on_ground && !o.radio) {
+    grounded_ = std::make_unique<TakeoffLandingSetpoints>(sp, po.initial.position_m);
+    flown = grounded_.get();
+  }
   plant_ = std::make_unique<sim::MomavPlant>(airframe_, hw_, po);
   link_ = std::make_unique<hw::MomavLink>(plant_->bus(), hw_);
   alloc_ = make_allocator(o.allocator, airframe_, settings);
   pid_ = std::make_unique<PoseController>(gains, *airframe_.mass_kg, airframe_.gravity_m_s2);
   pose_ = std::make_unique<SimPoseSource>(*plant_, o.pose);
   FlightLoopOptions lo = o.loop;
-  lo.auto_arm = true;
-  loop_ = std::make_unique<FlightLoop>(airframe_, *alloc_, *pid_, *link_, *pose_, sp_, log_, lo);
-  const double limit = o.max_duration_s > 0 ? o.max_duration_s : sp.duration_s() + 1.0;
+  lo.auto_arm = !o.radio;
+  lo.gate_integrals_by_height = o.start_on_ground;
+  loop_ = std::make_unique<FlightLoop>(airframe_, *alloc_, *pid_, *link_, *pose_, *flown, log_, lo);
+  if (o.radio) {
+    if (!o.remote) throw InputError("", "remote", "a radio needs its remote file");
+    if (!(o.max_duration_s > 0)) throw InputError("", "max_duration_s", "a radio-operated flight needs a duration");
+    op_ = std::make_unique<OperatorLogic>(*o.remote, *o.radio);
+    loop_->set_operator(op_.get());
+  }
+  const double limit = o.max_duration_s > 0 ? o.max_duration_s : flown->duration_s() + 1.0;
   log_.reserve(std::size_t(limit * lo.rate_hz) + 16);
 }
 
@@ -81,7 +103,8 @@ SimFlight::~SimFlight() = default;
 
 void SimFlight::run(const std::function<void(double)>& on_tick) {
   const double dt = 1.0 / o_.loop.rate_hz;
-  const double limit = o_.max_duration_s > 0 ? o_.max_duration_s : sp_.duration_s() + 1.0;
+  const double limit =
+      o_.max_duration_s > 0 ? o_.max_duration_s : (grounded_ ? grounded_->duration_s() : sp_.duration_s()) + 1.0;
   const auto wall0 = std::chrono::steady_clock::now();
   if (!loop_->start(plant_->time_s())) {
     loop_->shutdown();
@@ -99,6 +122,40 @@ void SimFlight::run(const std::function<void(double)>& on_tick) {
                                                 std::chrono::duration<double>(plant_->time_s())));
   }
   loop_->shutdown();
+  // Error statistics over the trajectory itself, not the take-off and landing around it.
+  if (grounded_ && loop_->first_armed_time_s() >= 0) {
+    const double t0 = loop_->first_armed_time_s();
+    log_.set_error_window(t0 + grounded_->inner_start_s(), t0 + grounded_->inner_end_s());
+  }
+}
+
+FlightOutcome SimFlight::outcome() const {
+  FlightOutcome r = flight_outcome(log_, *loop_, op_.get());
+  const sim::GroundContact* g = plant_->ground();
+  if (!g) return r;
+  // Ground truth: lift-off = the last leg leaves the ground (after arming, staying up 0.2 s);
+  // touchdown = a leg meets the ground again.
+  r.takeoff_at_s.reset();
+  r.touchdown_speed_m_s.reset();
+  const double armed = loop_->first_armed_time_s();
+  bool airborne = false;
+  for (int k = 0; k < g->events(); ++k) {
+    const sim::ContactEvent& e = g->event(k);
+    if (armed < 0 || e.t_s < armed) continue;
+    if (!e.touchdown && !r.takeoff_at_s) {
+      const bool stays = k + 1 >= g->events() || g->event(k + 1).t_s - e.t_s >= 0.2;
+      if (stays) r.takeoff_at_s = e.t_s;
+    }
+    if (!e.touchdown && r.takeoff_at_s) airborne = true;
+    if (e.touchdown && airborne) {
+      const double v = -e.vertical_speed_m_s;
+      if (!r.touchdown_speed_m_s || v > *r.touchdown_speed_m_s) r.touchdown_speed_m_s = v;
+    }
+  }
+  const auto& st = plant_->state();
+  r.landed = r.takeoff_at_s.has_value() && g->legs_in_contact() > 0 && st.velocity_m_s.norm() < 0.1 &&
+             loop_->arming().state() != ArmState::Armed;
+  return r;
 }
 
 }  // namespace momav

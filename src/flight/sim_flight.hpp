@@ -10,6 +10,9 @@
 #include <string>
 
 #include "flight/flight_loop.hpp"
+#include "flight/flight_outcome.hpp"
+#include "flight/operator_logic.hpp"
+#include "flight/takeoff_landing.hpp"
 #include "hardware/hardware_config.hpp"
 #include "sim/momav_plant.hpp"
 
@@ -51,7 +54,14 @@ struct SimFlightOptions {
   sim::PlantOptions plant;
   SimPoseOptions pose;
   bool fast = true;
-  double max_duration_s = 0;  // 0: the trajectory's duration + 1 s
+  double max_duration_s = 0;  // 0: the trajectory's duration + 1 s (with a radio: required)
+  // Start on the ground (landing legs of the airframe's ground_contact:), disarmed,
+  // arms at rest; without a radio the set-points are flown from the ground and
+  // back (takeoff_landing.hpp). false: start hovering at the first set-point.
+  bool start_on_ground = false;
+  // Radio operation (operator_logic.hpp): both set, they must outlive the SimFlight.
+  const RemoteConfig* remote = nullptr;
+  RadioSource* radio = nullptr;
 };
 
 class SimFlight {
@@ -69,7 +79,11 @@ class SimFlight {
   FlightLog& log() { return log_; }
   const Airframe& airframe() const { return airframe_; }
   Allocator& allocator() { return *alloc_; }
+  PoseController& controller() { return *pid_; }
   long ticks() const { return ticks_; }
+  OperatorLogic* operator_logic() { return op_.get(); }
+  // Arming, take-off, landing, link losses (ground truth from the contact model).
+  FlightOutcome outcome() const;
 
  private:
   SimFlightOptions o_;
@@ -83,6 +97,8 @@ class SimFlight {
   std::unique_ptr<SimPoseSource> pose_;
   FlightLog log_;
   std::unique_ptr<FlightLoop> loop_;
+  std::unique_ptr<TakeoffLandingSetpoints> grounded_;
+  std::unique_ptr<OperatorLogic> op_;
   long ticks_ = 0;
 };
 

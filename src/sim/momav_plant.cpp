@@ -30,6 +30,7 @@ MomavPlant::MomavPlant(const Airframe& airframe, const hw::HardwareConfig& wirin
     opts_.motor.fitted = fitted_.get();
   }
   body_.state() = o.initial;
+  if (o.ground) ground_ = std::make_unique<GroundContact>(*o.ground, *airframe.mass_kg, airframe.gravity_m_s2);
   for (int i = 0; i < hw::kMomavArms; ++i) {
     arms_[i] = ArmActuator(o.arm, o.physics_step_s, o.initial_arm_angle_rad[i]);
     motors_[i] = MotorModel(opts_.motor);
@@ -71,6 +72,7 @@ void MomavPlant::advance(double dt) {
     }
     Eigen::Vector3d f, m;
     actuator_wrench(f, m);
+    if (ground_) ground_->add_wrench(body_.state(), t_, f, m);
     body_.step(f, m, h);
     t_ += h;
   }

@@ -12,6 +12,7 @@
 #include "hardware/hardware_config.hpp"
 #include "hardware/simulated_i2c_bus.hpp"
 #include "sim/arm_actuator.hpp"
+#include "sim/ground_contact.hpp"
 #include "sim/motor_model.hpp"
 #include "sim/rigid_body.hpp"
 #include "sim/simulated_controllers.hpp"
@@ -31,6 +32,7 @@ struct PlantOptions {
   double battery_resistance_ohm = 0.02;
   RigidBodyState initial;
   std::array<double, hw::kMomavArms> initial_arm_angle_rad{};
+  std::optional<GroundContactParams> ground;  // landing legs on the ground (ground_contact.hpp); none: no ground
 };
 
 class MomavPlant {
@@ -55,6 +57,7 @@ class MomavPlant {
   void set_battery_voltage(double v) { opts_.battery_open_circuit_V = v; }
   // Body-frame force and torque the actuators produce right now.
   void actuator_wrench(Eigen::Vector3d& force_b, Eigen::Vector3d& torque_b) const;
+  const GroundContact* ground() const { return ground_.get(); }
 
  private:
   const Airframe& af_;
@@ -69,6 +72,7 @@ class MomavPlant {
   hw::SimulatedI2cBus bus_;
   SimMotorController motor_ctl_;
   std::array<std::unique_ptr<SimArmController>, hw::kArmControllers> arm_ctl_;
+  std::unique_ptr<GroundContact> ground_;
   double t_ = 0;
 };
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
 
 #include "flight/sim_flight.hpp"
 #include "hardware/momav_codec.hpp"
@@ -188,7 +189,17 @@ class JumpSetpoints final : public SetpointSource {
 TEST(FlightFailsafe, AllocatorFaultAfterMaxFail) {
   JumpSetpoints sp;
   SimFlightOptions opt;
-  opt.airframe = test::geometry("momav");
+  // The pose controller rejects wrench set-points beyond 10 N / 1.5 N m (clamps them), which keeps
+  // this jump feasible; lift the limits so that the allocator sees the impossible demand.
+  {
+    std::ifstream in(test::geometry("momav"));
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto at = text.find("pose_controller:\n");
+    ASSERT_NE(at, std::string::npos);
+    text.insert(at + 17, "  max_force_N: 1.0e6\n  max_torque_Nm: 1.0e6\n");
+    opt.airframe = test::temp_dir("jump") + "/momav_unlimited.yaml";
+    std::ofstream(opt.airframe) << text;
+  }
   opt.hardware = test::repo_dir() + "/configs/hardware/momav.yaml";
   SimFlight f(opt, sp);
   f.run();

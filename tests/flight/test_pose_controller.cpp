@@ -36,6 +36,7 @@ TEST(PoseController, IntegralIsClampedToItsLimit) {
   PoseControllerGains g;
   g.position = {0, 200, 0, 10};
   g.orientation = {0, 3.6, 0, 0.8};
+  g.integral_saturation_s = 0;  // the clamp alone (the 4 s rate limit: test_pose_controller_limits.cpp)
   PoseController c(g, 1.0, 0.0);
   PoseTarget t;
   t.position_m = {1.0, 0, 0};
