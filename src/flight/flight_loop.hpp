@@ -36,7 +36,12 @@ struct FlightLoopOptions {
   // Pose -> velocity estimation for the PID (issue 10). Difference = the
   // PID's own differencing of successive ticks' poses (the old behaviour).
   StateEstimatorOptions estimator{};
+  // Integrals only above the arming height + pose_controller.integral_min_height_m
+  // (off for simulated flights that start in the air).
+  bool gate_integrals_by_height = true;
 };
+
+class OperatorLogic;
 
 class FlightLoop {
  public:
@@ -63,6 +68,11 @@ class FlightLoop {
   // Optional: called once per tick with the tick's row (telemetry); nullptr = none.
   void set_tick_observer(TickObserver* observer) { observer_ = observer; }
   const StateEstimator& estimator() const { return est_; }
+  // Radio operation (operator_logic.hpp): arming by switch, set-points from the
+  // sticks, link-loss reaction; `setpoints` is then not used. Before start().
+  void set_operator(OperatorLogic* op) { op_ = op; }
+  double first_armed_time_s() const { return t_first_armed_; }  // -1: never armed
+  int wrench_rejections() const { return wrench_rejections_; }
 
   double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
 
@@ -71,6 +81,9 @@ class FlightLoop {
   void check_link(const hw::LinkError& e, double now);
   void write_outputs(double now);
   void cut(double now);
+  void arm_now(double now);
+  void operator_tick(double now, double dt, bool pose_fresh);  // flight_loop_operator.cpp
+  Setpoint operator_setpoint() const;
 
   const Airframe& af_;
   Allocator& alloc_;
@@ -98,6 +111,10 @@ class FlightLoop {
   bool have_arm_sp_ = false;
   bool done_ = false;
   TickObserver* observer_ = nullptr;
+  OperatorLogic* op_ = nullptr;
+  double z_armed_ = 0, t_first_armed_ = -1;
+  int wrench_rejections_ = 0;
+  bool wrench_prev_ = false;
 };
 
 }  // namespace momav

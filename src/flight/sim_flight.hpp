@@ -11,6 +11,9 @@
 
 #include "flight/flight_loop.hpp"
 #include "flight/sim_mocap_pose_source.hpp"
+#include "flight/flight_outcome.hpp"
+#include "flight/operator_logic.hpp"
+#include "flight/takeoff_landing.hpp"
 #include "hardware/hardware_config.hpp"
 #include "sim/momav_plant.hpp"
 
@@ -57,7 +60,14 @@ struct SimFlightOptions {
   bool use_mocap = false;
   sim::MocapOptions mocap;
   bool fast = true;
-  double max_duration_s = 0;  // 0: the trajectory's duration + 1 s
+  double max_duration_s = 0;  // 0: the trajectory's duration + 1 s (with a radio: required)
+  // Start on the ground (landing legs of the airframe's ground_contact:), disarmed,
+  // arms at rest; without a radio the set-points are flown from the ground and
+  // back (takeoff_landing.hpp). false: start hovering at the first set-point.
+  bool start_on_ground = false;
+  // Radio operation (operator_logic.hpp): both set, they must outlive the SimFlight.
+  const RemoteConfig* remote = nullptr;
+  RadioSource* radio = nullptr;
 };
 
 class SimFlight {
@@ -76,7 +86,11 @@ class SimFlight {
   FlightLog& log() { return log_; }
   const Airframe& airframe() const { return airframe_; }
   Allocator& allocator() { return *alloc_; }
+  PoseController& controller() { return *pid_; }
   long ticks() const { return ticks_; }
+  OperatorLogic* operator_logic() { return op_.get(); }
+  // Arming, take-off, landing, link losses (ground truth from the contact model).
+  FlightOutcome outcome() const;
 
  private:
   SimFlightOptions o_;
@@ -91,6 +105,8 @@ class SimFlight {
   std::unique_ptr<SimMocapPoseSource> mocap_;
   FlightLog log_;
   std::unique_ptr<FlightLoop> loop_;
+  std::unique_ptr<TakeoffLandingSetpoints> grounded_;
+  std::unique_ptr<OperatorLogic> op_;
   long ticks_ = 0;
 };
 
