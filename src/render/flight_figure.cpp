@@ -33,12 +33,6 @@ void rpy(double w, double x, double y, double z, double out[3]) {
   out[2] = std::atan2(R(1, 0), R(0, 0)) * 180 / M_PI;
 }
 
-void unwrap_deg(std::vector<double>& v) {
-  for (std::size_t k = 1; k < v.size(); ++k) {
-    while (v[k] - v[k - 1] > 180) v[k] -= 360;
-    while (v[k] - v[k - 1] < -180) v[k] += 360;
-  }
-}
 
 const Rgb kAxis[3] = {{0.80, 0.15, 0.15}, {0.15, 0.55, 0.15}, {0.15, 0.30, 0.80}};
 const Rgb kArm[6] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17},
@@ -118,10 +112,6 @@ FlightRecord read_flight_log_csv(const std::string& path) {
     r.iterations.push_back(num(c_it));
   }
   if (r.t_s.empty()) throw InputError(path, "", "no rows");
-  for (int i = 0; i < 3; ++i) {
-    unwrap_deg(r.rpy_deg[i]);
-    unwrap_deg(r.sp_rpy_deg[i]);
-  }
   return r;
 }
 

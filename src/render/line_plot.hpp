@@ -25,7 +25,7 @@ struct Series {
 struct Panel {
   double left = 0, top = 0, width = 400, height = 200;  // the plot area (canvas units)
   std::string title, x_label, y_label;
-  double x_min = 0, x_max = 1, y_min = 0, y_max = 1;    // x_max <= x_min / y_max <= y_min: from the data
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;    // x_max <= x_min / y_max <= y_min: from the data
   std::vector<Series> series;
   std::vector<std::pair<double, double>> shaded;        // x intervals drawn as a light band
   Rgb shade_color{0.95, 0.80, 0.80};
