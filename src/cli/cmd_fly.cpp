@@ -160,6 +160,10 @@ void poll_stdin(FlightLoop& loop) {
 }
 
 void run_hardware(const Args& a) {
+  for (const char* f : {"--mocap-rate-hz", "--pose-latency-ms", "--pose-jitter-ms", "--pose-noise-mm", "--pose-noise-deg",
+                        "--pose-drop-fraction", "--pose-occlusion-ms", "--seed"})
+    if (a.was_given(f)) throw InputError("", f, "simulation only (with --sim)");
+  if (!a.mocap.empty()) throw InputError("", "--mocap", "simulation only (with --sim)");
   const std::string af_path = io::resolve_data_file(a.airframe, "geometries", ".yaml");
   const Airframe af = load_airframe(af_path);
   if (!af.mass_kg) throw InputError(af_path, "mass_kg", "missing (needed to fly)");

@@ -1,6 +1,8 @@
 // momav plot CSV...: heat maps, sphere views and composite figures from the
 // CSV maps that `momav efficiency` (or a feasibility run) wrote.
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <fmt/format.h>
 #include <iostream>
 
@@ -44,30 +46,36 @@ std::pair<std::string, render::ColorScale> parse_range(const std::string& s) {
   return {s.substr(0, eq), {v[0], v[1]}};
 }
 
-// Flight logs (`momav fly --log`) become flight figures <stem>.<format> in --out.
-std::vector<std::string> plot_flight_logs(const Args& a, std::vector<std::string>& csvs) {
-  std::vector<std::string> logs, rest, written;
+// Flight logs (`momav fly --log`) become flight figures <stem>.<format> in
+// --out. They are read (validated) here and drawn by the returned function,
+// after every other CSV has been read too, so bad input writes nothing.
+std::function<std::vector<std::string>()> read_flight_logs(const Args& a, std::vector<std::string>& csvs) {
+  std::vector<std::string> logs, rest;
   for (const auto& f : csvs) (render::is_flight_log_csv(f) ? logs : rest).push_back(f);
   csvs = rest;
-  if (logs.empty()) return written;
+  if (logs.empty()) return [] { return std::vector<std::string>(); };
   if (!a.composite.empty()) throw InputError("", "--composite", "not for flight logs");
   const render::FigureFormat format = render::parse_figure_format(a.format);
-  std::vector<render::FlightRecord> records;
-  for (const auto& f : logs) records.push_back(render::read_flight_log_csv(f));  // validate all first
-  for (std::size_t k = 0; k < logs.size(); ++k) {
-    const std::string stem = std::filesystem::path(logs[k]).stem().string();
+  auto records = std::make_shared<std::vector<render::FlightRecord>>();
+  for (const auto& f : logs) records->push_back(render::read_flight_log_csv(f));
+  return [a, logs, records, format] {
+    std::vector<std::string> written;
     if (!a.out.empty()) io::ensure_directory(a.out);
-    const std::string path = (std::filesystem::path(a.out) / (stem + render::extension(format))).string();
-    render::write_flight_figure(records[k], a.title.empty() ? "Flight: " + stem : a.title, path, format);
-    written.push_back(path);
-  }
-  return written;
+    for (std::size_t k = 0; k < logs.size(); ++k) {
+      const std::string stem = std::filesystem::path(logs[k]).stem().string();
+      const std::string path = (std::filesystem::path(a.out) / (stem + render::extension(format))).string();
+      render::write_flight_figure((*records)[k], a.title.empty() ? "Flight: " + stem : a.title, path, format);
+      written.push_back(path);
+    }
+    return written;
+  };
 }
 
 void run(const Args& a_in) {
   Args a = a_in;
-  std::vector<std::string> flight_figures = plot_flight_logs(a, a.csvs);
+  const auto draw_flight_figures = read_flight_logs(a, a.csvs);
   if (a.csvs.empty()) {
+    const std::vector<std::string> flight_figures = draw_flight_figures();
     if (a.json) {
       nlohmann::json j = nlohmann::json::array();
       for (const auto& p : flight_figures) j.push_back(p);
@@ -101,7 +109,7 @@ void run(const Args& a_in) {
   for (const auto& f : a.csvs) maps.push_back(read_orientation_csv(f));
   for (const auto& m : maps) render::plot_metrics(m, req);
 
-  std::vector<std::string> written = flight_figures;
+  std::vector<std::string> written = draw_flight_figures();
   const bool per_map = a.composite.empty() || a.sphere;
   if (per_map) {
     render::PlotRequest r = req;
