@@ -62,7 +62,8 @@ TEST(WorstCaseFast, NeverAboveTheNloptSearch) {
 }
 
 TEST(WorstCaseFast, MinmaxDualAgainstDenseSphere) {
-  for (const char* name : {"tet_rot", "oct_rot", "cub_rot", "hex_rot", "sqr_rot", "cub_fix", "hex_fix"}) {
+  // six_minmax_rot: the shipped min-max design (docs/design.md), better than the octahedron.
+  for (const char* name : {"tet_rot", "oct_rot", "cub_rot", "hex_rot", "sqr_rot", "cub_fix", "hex_fix", "six_minmax_rot"}) {
     SCOPED_TRACE(name);
     const Airframe af = load_airframe(test::geometry(name));
     FastWorstCaseOptions o;
@@ -74,6 +75,7 @@ TEST(WorstCaseFast, MinmaxDualAgainstDenseSphere) {
     EXPECT_GT(r.min, dense - 5e-3);
     const WrenchMap map(af, WrenchMap::Options{false});
     EXPECT_NEAR(metric_at(HoverProblem(map, {}, HoverObjective::MinMax), WorstMetric::X2, r.up_body), r.min, 1e-7);
+    if (std::string(name) == "six_minmax_rot") EXPECT_GT(r.min, 0.699);
     // Min-max can only raise X2 over least squares.
     EXPECT_GE(r.min, fast_worst_case(af, {}).min - 1e-12);
   }
