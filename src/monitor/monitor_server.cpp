@@ -2,7 +2,14 @@
 
 #include <httplib.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -26,6 +33,23 @@ std::string env_or(const char* name, const std::string& fallback) {
   return v && *v ? std::string(v) : fallback;
 }
 
+// cpp-httplib binds with SO_REUSEPORT, so a second monitor on the same port would silently
+// share it; a plain bind first tells "in use" apart.
+void require_free_tcp_port(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return;
+  const int one = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);  // TIME_WAIT is fine, a listener is not
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(std::uint16_t(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  const int e = errno;
+  ::close(fd);
+  if (!ok) throw InputError("", "--http", "cannot bind 127.0.0.1:" + std::to_string(port) + ": " + std::strerror(e));
+}
+
 void send_json(httplib::Response& res, const nlohmann::json& j) {
   res.set_header("Cache-Control", "no-store");
   res.set_content(j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
@@ -35,6 +59,10 @@ void send_json(httplib::Response& res, const nlohmann::json& j) {
 
 MonitorServer::MonitorServer(const MonitorServerOptions& o, MonitorState& state, ReplayPlayer* replay)
     : srv_(std::make_unique<httplib::Server>()), state_(state), replay_(replay) {
+  // A browser keeps up to 6 connections open (each holds a worker until its keep-alive
+  // times out); with the default 8 workers a page and a script could wait seconds.
+  srv_->new_task_queue = [] { return new httplib::ThreadPool(24); };
+  srv_->set_keep_alive_timeout(2);
   if (o.port < 0 || o.port > 65535) throw InputError("", "--http", "port must be 0..65535");
   const std::string web = o.web_dir.empty() ? env_or("MOMAV_MONITOR_WEB", io::source_dir() + "/src/monitor/web") : o.web_dir;
   const std::string three = o.three_dir.empty() ? env_or("MOMAV_THREE_DIR", "/usr/share/javascript/three") : o.three_dir;
@@ -95,6 +123,7 @@ MonitorServer::MonitorServer(const MonitorServerOptions& o, MonitorState& state,
     port_ = srv_->bind_to_any_port("127.0.0.1");
     if (port_ <= 0) throw InputError("", "--http", "cannot bind 127.0.0.1 to any port");
   } else {
+    require_free_tcp_port(o.port);
     if (!srv_->bind_to_port("127.0.0.1", o.port))
       throw InputError("", "--http", "cannot bind 127.0.0.1:" + std::to_string(o.port) + " (in use?)");
     port_ = o.port;

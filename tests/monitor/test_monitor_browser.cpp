@@ -171,7 +171,7 @@ TEST(MonitorBrowser, HeadlessChromiumDrawsTheLivePageAndStaysOnLocalhost) {
   test::Child browser({chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                        "--disable-background-networking", "--disable-component-update", "--disable-sync",
                        "--user-data-dir=" + (dir / "profile").string(), "--remote-debugging-pipe",
-                       "--window-size=1280,800", "--disable-background-timer-throttling",
+                       "--window-size=1280,800", "--no-proxy-server", "--disable-background-timer-throttling",
                        "--disable-renderer-backgrounding", "--disable-backgrounding-occluded-windows",
                        "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE localhost, EXCLUDE 127.0.0.1",
                        "about:blank"},
@@ -231,6 +231,13 @@ TEST(MonitorBrowser, HeadlessChromiumDrawsTheLivePageAndStaysOnLocalhost) {
   cdp.pump(1.5);
   const render::RgbaImage b = shot("b.png");
   if (const char* keep = std::getenv("MOMAV_MONITOR_SCREENSHOT")) fs::copy_file(dir / "b.png", keep, fs::copy_options::overwrite_existing);
+  // Update rate and datagram-to-screen latency as the page measured them (printed, not asserted:
+  // speed is measured on a quiet machine, see docs/monitor.md).
+  const json stats = eval(
+      "(() => { const s = window.monitorStats, a = s.ages.slice().sort((x, y) => x - y);"
+      " return JSON.stringify({hz: 1000 * s.polls / (performance.now() - s.startMs), n: a.length,"
+      " fetch_ms: s.fetchMs, draw_ms: s.drawMs, render3d_ms: s.render3dMs, p50: a[Math.floor(a.length / 2)], p95: a[Math.floor(a.length * 0.95)], max: a[a.length - 1]}); })()");
+  std::printf("page: %s\n", stats.is_string() ? stats.get<std::string>().c_str() : "?");
   cdp.call("Browser.close");
   browser.wait(5.0);
   fly.stop();
@@ -270,6 +277,11 @@ TEST(MonitorBrowser, HeadlessChromiumDrawsTheLivePageAndStaysOnLocalhost) {
     if (u.find("/frames.json") != std::string::npos) got_frames = true;
   }
   EXPECT_TRUE(got_three && got_frames) << requests << " requests logged";
+  if (std::getenv("MOMAV_MONITOR_DEBUG"))
+    for (const auto& e : cdp.events)
+      if (e["method"] == "Network.responseReceived" || e["method"] == "Network.requestWillBeSent")
+        std::printf("%s %s %s\n", e["method"].get<std::string>().c_str(), e["params"].value("timestamp", json()).dump().c_str(),
+                    e["params"].contains("response") ? e["params"]["response"].value("timing", json()).dump().c_str() : "");
   std::printf("browser test: %d requests, all on %s; %.1f s\n", requests, url.c_str(), seconds);
   fs::remove_all(dir);
 }

@@ -9,6 +9,8 @@ const DEG = 180 / Math.PI;
 
 let frames = [], lastIndex = -1, epoch = null, state = null, view = null, plots = [], online = true, dragging = false;
 let received = 0;
+// For tests and measurements: polls done, and per poll the age of the newest datagram when it was drawn.
+window.monitorStats = { polls: 0, startMs: performance.now(), ages: [], fetchMs: 0, drawMs: 0, render3dMs: 0 };
 
 function num(v, d) { return v === null || v === undefined ? '–' : v.toFixed(d); }
 
@@ -105,9 +107,11 @@ function redraw() {
 }
 
 async function poll() {
+  const pollStart = performance.now();
   try {
     const r = await fetch('/frames.json?after=' + lastIndex, { cache: 'no-store' });
     const j = await r.json();
+    window.monitorStats.fetchMs += performance.now() - pollStart;
     online = true;
     if (j.state.epoch !== epoch) { frames = []; epoch = j.state.epoch; }
     for (const f of j.frames) frames.push(f);
@@ -123,12 +127,23 @@ async function poll() {
   } catch (e) {
     online = false;
   }
+  const d0 = performance.now();
   redraw();
+  const st = window.monitorStats;
+  st.drawMs += performance.now() - d0;
+  st.polls++;
+  if (state && state.status === 'live' && state.age_s !== null) {
+    // Datagram arrival -> drawn: its age when the monitor answered, plus the fetch and the redraw.
+    st.ages.push(1000 * state.age_s + (performance.now() - pollStart));
+    if (st.ages.length > 1000) st.ages.shift();
+  }
   setTimeout(poll, POLL_MS);
 }
 
 function animate() {
+  const r0 = performance.now();
   if (view) view.render();
+  window.monitorStats.render3dMs += performance.now() - r0;
   requestAnimationFrame(animate);
 }
 

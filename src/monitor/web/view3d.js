@@ -9,7 +9,7 @@ class View3D {
     this.canvas = canvas;
     this.af = airframe;
     this.reach = Math.max(0.05, airframe.reach_m || 0.2);
-    const r = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    const r = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
     r.setClearColor(0x0d1014);
     this.renderer = r;
     this.scene = new THREE.Scene();
@@ -19,6 +19,8 @@ class View3D {
     this.controls = new THREE.OrbitControls(this.camera, canvas);
     this.controls.target.set(0, 0, 1);
     this.controls.update();
+    this.dirty = true;  // render only when something changed (software WebGL is slow)
+    this.controls.addEventListener('change', () => { this.dirty = true; });
     this.scene.add(new THREE.AmbientLight(0xffffff, 0.55));
     const sun = new THREE.DirectionalLight(0xffffff, 0.7);
     sun.position.set(2, -3, 5);
@@ -131,6 +133,7 @@ class View3D {
     }
     this.setTrail(this.trail, frames, f => f.position_m);
     this.setTrail(this.spTrail, frames, f => f.setpoint_position_m);
+    this.dirty = true;
   }
 
   render() {
@@ -141,8 +144,10 @@ class View3D {
       this.renderer.setSize(w, h, false);
       this.camera.aspect = w / h;
       this.camera.updateProjectionMatrix();
+      this.dirty = true;
     }
-    this.controls.update();
+    if (!this.dirty) return;
+    this.dirty = false;
     this.renderer.render(this.scene, this.camera);
   }
 }
