@@ -63,6 +63,12 @@ MonitorServer::MonitorServer(const MonitorServerOptions& o, MonitorState& state,
   // times out); with the default 8 workers a page and a script could wait seconds.
   srv_->new_task_queue = [] { return new httplib::ThreadPool(24); };
   srv_->set_keep_alive_timeout(2);
+  // Debian's cpp-httplib is built with brotli and compresses whenever the client accepts it, at
+  // brotli's slowest quality: 5.6 s for three.min.js on this machine. On localhost plain is faster.
+  srv_->set_pre_routing_handler([](const httplib::Request& req, httplib::Response&) {
+    const_cast<httplib::Request&>(req).headers.erase("Accept-Encoding");  // the request object is httplib's own, non-const
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
   if (o.port < 0 || o.port > 65535) throw InputError("", "--http", "port must be 0..65535");
   const std::string web = o.web_dir.empty() ? env_or("MOMAV_MONITOR_WEB", io::source_dir() + "/src/monitor/web") : o.web_dir;
   const std::string three = o.three_dir.empty() ? env_or("MOMAV_THREE_DIR", "/usr/share/javascript/three") : o.three_dir;

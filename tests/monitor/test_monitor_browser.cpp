@@ -190,7 +190,8 @@ TEST(MonitorBrowser, HeadlessChromiumDrawsTheLivePageAndStaysOnLocalhost) {
   const json att = cdp.call("Target.attachToTarget", {{"targetId", target}, {"flatten", true}});
   ASSERT_TRUE(att.contains("result")) << att.dump();
   const std::string session = att["result"]["sessionId"];
-  cdp.call("Network.enable", json::object(), session);
+  const bool network_log = std::getenv("MOMAV_MONITOR_NO_NETLOG") == nullptr;  // for timing the page alone
+  if (network_log) cdp.call("Network.enable", json::object(), session);
   cdp.call("Page.enable", json::object(), session);
   cdp.call("Runtime.enable", json::object(), session);
   cdp.call("Page.bringToFront", json::object(), session);
@@ -235,7 +236,7 @@ TEST(MonitorBrowser, HeadlessChromiumDrawsTheLivePageAndStaysOnLocalhost) {
   // speed is measured on a quiet machine, see docs/monitor.md).
   const json stats = eval(
       "(() => { const s = window.monitorStats, a = s.ages.slice().sort((x, y) => x - y);"
-      " return JSON.stringify({hz: 1000 * s.polls / (performance.now() - s.startMs), n: a.length,"
+      " const t = s.liveTimes; return JSON.stringify({live_hz: t.length > 1 ? 1000 * (t.length - 1) / (t[t.length - 1] - t[0]) : 0, n: a.length,"
       " fetch_ms: s.fetchMs, draw_ms: s.drawMs, render3d_ms: s.render3dMs, p50: a[Math.floor(a.length / 2)], p95: a[Math.floor(a.length * 0.95)], max: a[a.length - 1]}); })()");
   std::printf("page: %s\n", stats.is_string() ? stats.get<std::string>().c_str() : "?");
   cdp.call("Browser.close");
@@ -276,7 +277,7 @@ TEST(MonitorBrowser, HeadlessChromiumDrawsTheLivePageAndStaysOnLocalhost) {
     if (u.find("/three/three.min.js") != std::string::npos) got_three = true;
     if (u.find("/frames.json") != std::string::npos) got_frames = true;
   }
-  EXPECT_TRUE(got_three && got_frames) << requests << " requests logged";
+  if (network_log) EXPECT_TRUE(got_three && got_frames) << requests << " requests logged";
   if (std::getenv("MOMAV_MONITOR_DEBUG"))
     for (const auto& e : cdp.events)
       if (e["method"] == "Network.responseReceived" || e["method"] == "Network.requestWillBeSent")

@@ -10,7 +10,7 @@ const DEG = 180 / Math.PI;
 let frames = [], lastIndex = -1, epoch = null, state = null, view = null, plots = [], online = true, dragging = false;
 let received = 0;
 // For tests and measurements: polls done, and per poll the age of the newest datagram when it was drawn.
-window.monitorStats = { polls: 0, startMs: performance.now(), ages: [], fetchMs: 0, drawMs: 0, render3dMs: 0 };
+window.monitorStats = { polls: 0, startMs: performance.now(), ages: [], liveTimes: [], fetchMs: 0, drawMs: 0, render3dMs: 0 };
 
 function num(v, d) { return v === null || v === undefined ? '–' : v.toFixed(d); }
 
@@ -135,7 +135,8 @@ async function poll() {
   if (state && state.status === 'live' && state.age_s !== null) {
     // Datagram arrival -> drawn: its age when the monitor answered, plus the fetch and the redraw.
     st.ages.push(1000 * state.age_s + (performance.now() - pollStart));
-    if (st.ages.length > 1000) st.ages.shift();
+    st.liveTimes.push(performance.now());
+    if (st.ages.length > 1000) { st.ages.shift(); st.liveTimes.shift(); }
   }
   setTimeout(poll, POLL_MS);
 }
