@@ -85,29 +85,45 @@ py::array string_array(const std::vector<const char*>& values) {
   for (const char* v : values) width = std::max(width, std::strlen(v));
   py::array a(py::dtype("<U" + std::to_string(width)), py::array::ShapeContainer{py::ssize_t(values.size())});
   auto* out = static_cast<char32_t*>(a.mutable_data());
-  std::fill(out, out + width * values.size(), U'\0');
-  for (std::size_t k = 0; k < values.size(); ++k)
-    for (std::size_t c = 0; values[k][c]; ++c) out[k * width + c] = char32_t(static_cast<unsigned char>(values[k][c]));
+  const char* last = nullptr;
+  std::vector<char32_t> code(width);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (values[k] != last) {  // statuses come from a few static strings: encode each run once
+      last = values[k];
+      std::fill(code.begin(), code.end(), U'\0');
+      for (std::size_t c = 0; last[c]; ++c) code[c] = char32_t(static_cast<unsigned char>(last[c]));
+    }
+    std::copy(code.begin(), code.end(), out + k * width);
+  }
   return a;
 }
 }  // namespace momav::py_bind
 
 namespace momav::py_bind {
-// The grid coordinates of any orientation map: roll, pitch, yaw (deg) and up (k x 3).
-void fill_orientations(const OrientationGrid& grid, py::array_t<double>& roll, py::array_t<double>& pitch,
-                       py::array_t<double>& yaw, py::array_t<double>& up) {
-  const py::ssize_t k = py::ssize_t(grid.points.size());
-  roll = new_array({k});
-  pitch = new_array({k});
-  yaw = new_array({k});
-  up = new_array({k, 3});
-  double *r = roll.mutable_data(), *p = pitch.mutable_data(), *y = yaw.mutable_data(), *u = up.mutable_data();
+GridArrays grid_arrays(const std::string& spec) {
+  // Guarded by the GIL. A few specs are kept (a notebook uses one or two).
+  static std::vector<std::pair<std::string, GridArrays>> cache;
+  for (const auto& [s, g] : cache)
+    if (s == spec) return g;
+  GridArrays g;
+  g.grid = std::make_shared<const OrientationGrid>(make_grid(spec));
+  const py::ssize_t k = py::ssize_t(g.grid->points.size());
+  g.roll = new_array({k});
+  g.pitch = new_array({k});
+  g.yaw = new_array({k});
+  g.up = new_array({k, 3});
+  double *r = g.roll.mutable_data(), *p = g.pitch.mutable_data(), *y = g.yaw.mutable_data(), *u = g.up.mutable_data();
   for (py::ssize_t i = 0; i < k; ++i) {
-    const Orientation& o = grid.points[i];
+    const Orientation& o = g.grid->points[i];
     r[i] = o.roll_deg;
     p[i] = o.pitch_deg;
     y[i] = o.yaw_deg;
     for (int c = 0; c < 3; ++c) u[3 * i + c] = o.up_body(c);
   }
+  for (py::array* a : {(py::array*)&g.roll, (py::array*)&g.pitch, (py::array*)&g.yaw, (py::array*)&g.up})
+    a->attr("flags").attr("writeable") = false;
+  if (cache.size() >= 4) cache.erase(cache.begin());
+  cache.emplace_back(spec, std::move(g));
+  return cache.back().second;
 }
 }  // namespace momav::py_bind

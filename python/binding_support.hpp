@@ -10,6 +10,7 @@
 #include <chrono>
 #include <exception>
 #include <future>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -83,7 +84,12 @@ py::array string_array(const std::vector<const char*>& values);
 }  // namespace momav::py_bind
 
 namespace momav::py_bind {
-// The grid coordinates of an orientation map: roll, pitch, yaw (deg, (k,)) and up (k x 3).
-void fill_orientations(const OrientationGrid& grid, py::array_t<double>& roll, py::array_t<double>& pitch,
-                       py::array_t<double>& yaw, py::array_t<double>& up);
+// A grid and its coordinate arrays (roll, pitch, yaw in degrees (k,), up (k x 3)),
+// made once per spec and shared by the results (the arrays are read-only).
+struct GridArrays {
+  std::shared_ptr<const OrientationGrid> grid;
+  py::array_t<double> roll, pitch, yaw, up;
+};
+// make_grid(spec) through a small cache (the GIL must be held; the copy keeps the grid alive).
+GridArrays grid_arrays(const std::string& spec);
 }  // namespace momav::py_bind

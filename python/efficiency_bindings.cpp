@@ -28,7 +28,8 @@ EfficiencyResult efficiency(const Airframe& af, const std::string& grid_spec, bo
                             const std::string& objective, const std::string& solver, bool file_limits, bool drag,
                             int threads, bool progress) {
   // The same checks and options as `momav efficiency` (cmd_efficiency.cpp), named as the parameters here.
-  const OrientationGrid grid = make_grid(grid_spec);
+  const GridArrays ga = grid_arrays(grid_spec);
+  const OrientationGrid& grid = *ga.grid;
   EfficiencyOptions opt;
   opt.solver = parse_solver(solver, true);
   opt.objective = parse_objective(objective);
@@ -54,7 +55,10 @@ EfficiencyResult efficiency(const Airframe& af, const std::string& grid_spec, bo
   res.file = af.source_file;
   res.grid = grid.spec;
   if (grid.kind == OrientationGrid::Kind::RollPitch) res.rows = grid.rows, res.cols = grid.cols;
-  fill_orientations(grid, res.roll_deg, res.pitch_deg, res.yaw_deg, res.up);
+  res.roll_deg = ga.roll;
+  res.pitch_deg = ga.pitch;
+  res.yaw_deg = ga.yaw;
+  res.up = ga.up;
   const py::ssize_t k = py::ssize_t(map.points.size()), n = af.arm_count();
   res.X1 = new_array({k});
   res.X2 = new_array({k});
@@ -84,7 +88,8 @@ EfficiencyResult efficiency(const Airframe& af, const std::string& grid_spec, bo
 void bind_efficiency(py::module_& m) {
   py::class_<EfficiencyResult, std::shared_ptr<EfficiencyResult>>(m, "EfficiencyResult", R"(An efficiency map: one row per grid orientation (returned by momav.efficiency).
 
-Arrays (k orientations, n motors), in the grid's order (roll outer, pitch inner
+Arrays (k orientations, n motors; the orientation arrays are read-only and shared by the results
+of one grid), in the grid's order (roll outer, pitch inner
 for the paper grid; the same rows as the CLI's CSV):
   roll_deg, pitch_deg, yaw_deg  (k,)    the orientation, R = Rz(yaw) Ry(pitch) Rx(roll)
   up                            (k, 3)  the world's up direction in the body frame (gravity is -up)

@@ -76,7 +76,8 @@ FeasibilityResult feasibility(const Airframe& af, double max_thrust_N, std::opti
                               bool unidirectional, const std::string& grid_spec, const std::string& objective,
                               const std::string& solver, bool margins, int polygon_sides, const std::string& hull,
                               int threads, bool progress) {
-  const OrientationGrid grid = make_grid(grid_spec);
+  const GridArrays ga = grid_arrays(grid_spec);
+  const OrientationGrid& grid = *ga.grid;
   FeasibilityOptions opt;
   opt.solver = parse_solver(solver, false);
   opt.objective = parse_objective(objective);
@@ -101,7 +102,10 @@ FeasibilityResult feasibility(const Airframe& af, double max_thrust_N, std::opti
   res.file = af.source_file;
   res.grid = grid.spec;
   if (grid.kind == OrientationGrid::Kind::RollPitch) res.rows = grid.rows, res.cols = grid.cols;
-  fill_orientations(grid, res.roll_deg, res.pitch_deg, res.yaw_deg, res.up);
+  res.roll_deg = ga.roll;
+  res.pitch_deg = ga.pitch;
+  res.yaw_deg = ga.yaw;
+  res.up = ga.up;
   const py::ssize_t k = py::ssize_t(map.points.size()), n = af.arm_count();
   res.X1 = new_array({k});
   res.X2 = new_array({k});
