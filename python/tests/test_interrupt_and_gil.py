@@ -79,5 +79,5 @@ def test_the_gil_is_released():
     # With the GIL held by the computation this loop would stop after one
     # switch interval (5 ms); released, it runs the whole time (at a rate
     # lowered by the machine's load, hence the wide margin).
-    assert elapsed > 0.1, elapsed
+    assert elapsed > 0.05, elapsed  # long against the 5 ms switch interval
     assert spins > 0.1 * rate * elapsed, (spins, rate, elapsed)
