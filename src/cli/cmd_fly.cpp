@@ -230,7 +230,8 @@ void run_hardware(const Args& a) {
   lo.min_battery_V = a.min_battery;
   lo.stale_pose_s = a.stale_pose_ms * 1e-3;
   lo.auto_arm = a.arm;
-  const double limit = a.duration > 0 ? a.duration : sp->duration_s() + 600.0;
+  // With a transmitter the operator ends the flight (Ctrl-C after landing): at most 15 min (a battery).
+  const double limit = a.duration > 0 ? a.duration : (a.remote.empty() ? sp->duration_s() + 600.0 : 900.0);
   log.reserve(std::size_t(limit * a.rate) + 16);
   FlightLoop loop(af, *alloc, pid, link, *pose, *sp, log, lo);
   // The transmitter: arming by its switch, set-points from its sticks (stdin arm/disarm is off).
