@@ -29,10 +29,12 @@ find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
 set(MOMAV_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+include(cmake/reliability.cmake)  # issue 15: MOMAV_SANITIZE, MOMAV_FUZZ
 add_subdirectory(src)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(tests/fuzz)  # issue 15: fuzz targets, and the ctest that runs them briefly
 
 # A probe that shows why Ipopt calls are serialized (docs/efficiency.md); not run by ctest.
 add_executable(ipopt_thread_probe EXCLUDE_FROM_ALL bench/ipopt_thread_probe.cpp)

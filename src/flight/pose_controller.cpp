@@ -19,17 +19,21 @@ Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q_in) {
   return v * (angle / s);
 }
 
-PoseControllerGains load_pose_controller_gains(const std::string& path) {
+namespace {
+PoseControllerGains gains_from(const YAML::Node& root, const std::string& path) {
   PoseControllerGains g;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", std::string("cannot read: ") + e.what());
-  }
+  if (root && !root.IsNull() && !root.IsMap()) throw InputError(path, "", "expected a YAML map at the top level");
   const YAML::Node pc = root["pose_controller"];
-  if (!pc) return g;
-  auto read = [&](const YAML::Node& n, const std::string& field, double& into) {
+  if (!pc || pc.IsNull()) return g;
+  if (!pc.IsMap()) throw InputError(path, "pose_controller", "expected a map with orientation and position");
+  for (const char* part : {"orientation", "position"})
+    if (pc[part] && !pc[part].IsNull() && !pc[part].IsMap())
+      throw InputError(path, std::string("pose_controller.") + part, "expected a map of P, I, D and the integral limit");
+  // An absent or empty orientation/position part keeps its defaults.
+  auto read = [&](const char* part, const char* key, const std::string& field, double& into) {
+    const YAML::Node p = pc[part];
+    if (!p || p.IsNull()) return;
+    const YAML::Node n = p[key];
     if (!n) return;
     try {
       into = n.as<double>();
@@ -38,16 +42,46 @@ PoseControllerGains load_pose_controller_gains(const std::string& path) {
     }
     if (!std::isfinite(into) || into < 0) throw InputError(path, field, "must be a finite number >= 0");
   };
-  read(pc["orientation"]["P"], "pose_controller.orientation.P", g.orientation.P);
-  read(pc["orientation"]["I"], "pose_controller.orientation.I", g.orientation.I);
-  read(pc["orientation"]["D"], "pose_controller.orientation.D", g.orientation.D);
-  read(pc["orientation"]["integral_limit_Nm"], "pose_controller.orientation.integral_limit_Nm",
+  read("orientation", "P", "pose_controller.orientation.P", g.orientation.P);
+  read("orientation", "I", "pose_controller.orientation.I", g.orientation.I);
+  read("orientation", "D", "pose_controller.orientation.D", g.orientation.D);
+  read("orientation", "integral_limit_Nm", "pose_controller.orientation.integral_limit_Nm",
        g.orientation.integral_limit);
-  read(pc["position"]["P"], "pose_controller.position.P", g.position.P);
-  read(pc["position"]["I"], "pose_controller.position.I", g.position.I);
-  read(pc["position"]["D"], "pose_controller.position.D", g.position.D);
-  read(pc["position"]["integral_limit_N"], "pose_controller.position.integral_limit_N", g.position.integral_limit);
+  read("position", "P", "pose_controller.position.P", g.position.P);
+  read("position", "I", "pose_controller.position.I", g.position.I);
+  read("position", "D", "pose_controller.position.D", g.position.D);
+  read("position", "integral_limit_N", "pose_controller.position.integral_limit_N", g.position.integral_limit);
   return g;
+}
+
+// Anything yaml-cpp still throws on a strange document is bad input too.
+PoseControllerGains gains_checked(const YAML::Node& root, const std::string& path) {
+  try {
+    return gains_from(root, path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "pose_controller", std::string("unexpected YAML structure: ") + e.what());
+  }
+}
+}  // namespace
+
+PoseControllerGains load_pose_controller_gains(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("cannot read: ") + e.what());
+  }
+  return gains_checked(root, path);
+}
+
+PoseControllerGains parse_pose_controller_gains(const std::string& yaml_text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(origin, "", std::string("cannot read: ") + e.what());
+  }
+  return gains_checked(root, origin);
 }
 
 PoseController::PoseController(const PoseControllerGains& g, double m, double grav) : g_(g), m_(m), grav_(grav) {

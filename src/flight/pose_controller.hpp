@@ -27,6 +27,8 @@ struct PoseControllerGains {
 // Reads `pose_controller:` of an airframe file; absent keys keep the defaults
 // (the flight software's values). Throws InputError naming file and field.
 PoseControllerGains load_pose_controller_gains(const std::string& path);
+// The same from YAML text already in memory (fuzzing, tests); `origin` names it in messages.
+PoseControllerGains parse_pose_controller_gains(const std::string& yaml_text, const std::string& origin);
 
 struct PoseTarget {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();

@@ -15,6 +15,17 @@ namespace momav {
 SetpointFile::SetpointFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open set-point file");
+  read(in, path);
+}
+
+SetpointFile SetpointFile::from_text(const std::string& text, const std::string& origin) {
+  std::istringstream in(text);
+  SetpointFile f;
+  f.read(in, origin);
+  return f;
+}
+
+void SetpointFile::read(std::istream& in, const std::string& path) {
   std::string line;
   int row = 0;
   while (std::getline(in, line)) {
@@ -34,8 +45,16 @@ SetpointFile::SetpointFile(const std::string& path) {
       ++k;
     }
     if (k != 7) throw InputError(path, fmt::format("row {}", row), "expected 7 columns t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg");
+    // Bounds that keep positions, angles (deg -> rad) and the interpolated
+    // velocities finite (fuzz_setpoint_csv, docs/reliability.md).
+    static const char* const kNames[7] = {"t_s", "x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg"};
+    for (int c = 1; c < 7; ++c)
+      if (!(std::abs(v[c]) <= 1e6))
+        throw InputError(path, fmt::format("row {}", row), fmt::format("{} = {} is out of range (at most 1e6 in magnitude)", kNames[c], v[c]));
     if (!t_.empty() && !(v[0] > t_.back()))
       throw InputError(path, fmt::format("row {}", row), "times must increase");
+    if (!t_.empty() && !(v[0] - t_.back() >= 1e-6))
+      throw InputError(path, fmt::format("row {}", row), "times must increase by at least 1 microsecond");
     t_.push_back(v[0]);
     p_.emplace_back(v[1], v[2], v[3]);
     q_.push_back(quaternion_zyx(deg2rad(v[4]), deg2rad(v[5]), deg2rad(v[6])));

@@ -54,7 +54,8 @@ std::array<int, N> read_arms(const std::string& file, const YAML::Node& n, const
 
 }  // namespace
 
-HardwareConfig parse_hardware_config(const std::string& text, const std::string& file) {
+namespace {
+HardwareConfig parse_unchecked(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -64,7 +65,10 @@ HardwareConfig parse_hardware_config(const std::string& text, const std::string&
   if (!root.IsMap()) throw InputError(file, "", "expected a YAML mapping");
   HardwareConfig c;
   c.source_file = file;
-  if (root["bus"]) c.bus = root["bus"].as<std::string>();
+  if (root["bus"]) {
+    if (!root["bus"].IsScalar()) throw InputError(file, "bus", "expected a device path such as /dev/i2c-8");
+    c.bus = root["bus"].as<std::string>();
+  }
   const YAML::Node m = root["motor_controller"];
   if (!m || !m.IsMap()) throw InputError(file, "motor_controller", "missing");
   c.motor_address = read_address(file, m["address"], "motor_controller.address");
@@ -79,6 +83,7 @@ HardwareConfig parse_hardware_config(const std::string& text, const std::string&
   std::set<int> seen_arms, seen_addr{c.motor_address};
   for (int k = 0; k < kArmControllers; ++k) {
     const std::string f = fmt::format("arm_controllers[{}]", k);
+    if (!arms[k].IsMap()) throw InputError(file, f, "expected a map with address and slot_arms");
     c.arm_controllers[k].address = read_address(file, arms[k]["address"], f + ".address");
     c.arm_controllers[k].slot_arms = read_arms<2>(file, arms[k]["slot_arms"], f + ".slot_arms");
     if (!seen_addr.insert(c.arm_controllers[k].address).second)
@@ -88,6 +93,15 @@ HardwareConfig parse_hardware_config(const std::string& text, const std::string&
   }
   if (root["watchdog_hold_s"]) c.watchdog_hold_s = read_positive(file, root["watchdog_hold_s"], "watchdog_hold_s");
   return c;
+}
+}  // namespace
+
+HardwareConfig parse_hardware_config(const std::string& text, const std::string& file) {
+  try {
+    return parse_unchecked(text, file);
+  } catch (const YAML::Exception& e) {  // a shape the checks above do not name (fuzz_hardware_config)
+    throw InputError(file, "", std::string("unexpected YAML structure: ") + e.what());
+  }
 }
 
 HardwareConfig load_hardware_config(const std::string& path) {

@@ -15,6 +15,13 @@ namespace momav::sim {
 ArmLog load_arm_log(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open arm actuator log");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_arm_log(ss.str(), path);
+}
+
+ArmLog parse_arm_log(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) throw InputError(path, "", "empty file");
   std::vector<std::string> cols;

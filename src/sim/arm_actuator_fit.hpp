@@ -16,6 +16,8 @@ struct ArmLog {
 };
 // Reads com_ts, srv_pos, srv_setp. Throws InputError naming the file/row.
 ArmLog load_arm_log(const std::string& path);
+// The same from text already in memory (fuzzing, tests); `origin` names it in messages.
+ArmLog parse_arm_log(const std::string& text, const std::string& origin);
 
 // RMS error (rad) of the model against the log, simulated with step_s.
 double arm_model_rms(const ArmLog& log, const ArmActuatorParams& p, double step_s = 0.001);

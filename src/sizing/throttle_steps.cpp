@@ -21,7 +21,13 @@ std::vector<ThrottleStep> split_throttle_steps(const ThrustStandLog& log, const 
     s.end = j;
     s.t_begin = log.time_s[i];
     s.t_end = log.time_s[j - 1];
-    if (s.throttle > opt.throttle_tolerance && s.t_end - s.t_begin >= opt.min_step_s) steps.push_back(s);
+    if (s.throttle > opt.throttle_tolerance && s.t_end - s.t_begin >= opt.min_step_s) {
+      if (!(s.t_end - s.t_begin <= opt.max_step_s))
+        throw InputError(log.file, "com_ts",
+                         fmt::format("throttle {} held from {} s to {} s, longer than {} s: is com_ts in seconds?",
+                                     s.throttle, s.t_begin, s.t_end, opt.max_step_s));
+      steps.push_back(s);
+    }
     i = j;
   }
   if (steps.empty())

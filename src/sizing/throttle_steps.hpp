@@ -15,6 +15,7 @@ struct StepOptions {
   double cutoff_hz = 0.5;       // low-pass cutoff
   double trim_s = 1.0;          // dropped at each end of a step
   double min_step_s = 4.0;      // shorter constant-throttle runs are transitions, not steps
+  double max_step_s = 3600.0;   // longer ones are a bad log (com_ts not in seconds?), not resampled
   double resample_hz = 100.0;   // uniform grid the filter runs on
   double throttle_tolerance = 1e-3;  // set-points closer than this are the same step
 };
@@ -38,7 +39,8 @@ struct StepAverage {
 };
 
 // Constant-throttle runs of at least min_step_s with throttle > 0. Throws
-// InputError (file, esc_setp) when there is none.
+// InputError (file, esc_setp) when there is none, (file, com_ts) for a step
+// longer than max_step_s.
 std::vector<ThrottleStep> split_throttle_steps(const ThrustStandLog& log, const StepOptions& opt = {});
 StepAverage average_step(const ThrustStandLog& log, const ThrottleStep& step, const StepOptions& opt = {});
 // split + average; steps are in log order.

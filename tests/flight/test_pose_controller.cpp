@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "flight/pose_controller.hpp"
+#include "io/errors.hpp"
 #include "test_support.hpp"
 
 using namespace momav;
@@ -78,4 +79,19 @@ TEST(PoseController, RotationVectorClosedForm) {
   Eigen::Quaterniond q(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));
   Eigen::Quaterniond mq(-q.w(), -q.x(), -q.y(), -q.z());
   EXPECT_NEAR((rotation_vector(mq) - Eigen::Vector3d(0, 0, 0.7)).norm(), 0, 1e-9);
+}
+
+TEST(PoseController, GainsFromTextKeepDefaultsAndRejectBadValues) {
+  const PoseControllerGains g =
+      parse_pose_controller_gains("pose_controller:\n  orientation: {P: 2.5}\n  position: {D: 7}\n", "mem.yaml");
+  EXPECT_DOUBLE_EQ(g.orientation.P, 2.5);
+  EXPECT_DOUBLE_EQ(g.position.D, 7.0);
+  EXPECT_DOUBLE_EQ(g.orientation.I, PoseControllerGains{}.orientation.I);  // absent: default
+  try {
+    parse_pose_controller_gains("pose_controller:\n  position: {P: -1}\n", "mem.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "mem.yaml");
+    EXPECT_EQ(e.field(), "pose_controller.position.P");
+  }
 }

@@ -42,3 +42,21 @@ TEST(SetpointFile, BadFilesNameTheRow) {
   EXPECT_THROW(SetpointFile(write("")), InputError);
   EXPECT_THROW(SetpointFile("/nonexistent/sp.csv"), InputError);
 }
+
+TEST(SetpointFile, FromTextReadsTheSameAsTheFile) {
+  const std::string text = "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n0,0,0,1,0,0,0\n# c\n2,1,0,1,0,0,90\n";
+  const SetpointFile a(write(text));
+  const SetpointFile b = SetpointFile::from_text(text, "mem.csv");
+  EXPECT_DOUBLE_EQ(b.duration_s(), 2.0);
+  for (double t : {-1.0, 0.0, 0.7, 1.5, 3.0}) {
+    EXPECT_EQ(a.at(t).position_m, b.at(t).position_m);
+    EXPECT_EQ(a.at(t).orientation.coeffs(), b.at(t).orientation.coeffs());
+  }
+  try {
+    SetpointFile::from_text("0,0,0,1,0,0,0\n1,0,x,1,0,0,0\n", "mem.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "mem.csv");
+    EXPECT_EQ(e.field(), "row 2");
+  }
+}

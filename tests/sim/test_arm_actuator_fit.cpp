@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "io/errors.hpp"
 #include "sim/arm_actuator_fit.hpp"
 #include "test_support.hpp"
 
@@ -52,4 +53,23 @@ TEST(ArmActuatorFit, RealLogMatchesThePapersSaturationAndDelay) {
   EXPECT_NEAR(d.max_speed_rad_s, fit.params.max_speed_rad_s, 0.1);
   EXPECT_NEAR(d.gain_1_s, fit.params.gain_1_s, 0.05 * fit.params.gain_1_s);
   EXPECT_LT(arm_model_rms(log, d), 1.05 * fit.rms_rad);
+}
+
+TEST(ArmActuatorFit, ParsesLogTextWithColumnsInAnyOrder) {
+  std::string text = "srv_setp;x;com_ts;srv_pos\n";
+  for (int i = 0; i < 12; ++i)
+    text += std::to_string(0.1 * i) + ";7;" + std::to_string(5000000 + 20000 * i) + ";" + std::to_string(-0.2 * i) + "\n";
+  const ArmLog log = parse_arm_log(text, "mem.csv");
+  ASSERT_EQ(log.t_s.size(), 12u);
+  EXPECT_DOUBLE_EQ(log.t_s[0], 0.0);
+  EXPECT_NEAR(log.t_s[11], 11 * 0.02, 1e-12);  // microseconds -> s from the first sample
+  EXPECT_NEAR(log.setpoint_rad[3], 0.3, 1e-12);
+  EXPECT_NEAR(log.position_rad[5], -1.0, 1e-12);
+  try {
+    parse_arm_log("com_ts;srv_pos\n1;2\n", "mem.csv");
+    FAIL();
+  } catch (const momav::InputError& e) {
+    EXPECT_EQ(e.file(), "mem.csv");
+    EXPECT_EQ(e.field(), "header");
+  }
 }

@@ -1,0 +1,55 @@
+# The real MOMAV drone (the paper's prototype): parameters of its flight
+# software, from ../shared/reference/momav-airframe.md. Body frame, metres.
+name: MOMAV
+description: "MOMAV prototype: octahedral hexacopter with six rotating arms"
+mass_kg: 2.50            # flight software value (2.4 kg with batteries in the paper's table)
+inertia_kg_m2: [0.0214, 0.0192, 0.0208]
+gravity_m_s2: 9.80665
+motor:
+  thrust_constant_N: 13.0    # mu: thrust at full throttle (linear model f = mu u n)
+  torque_constant_Nm: 0.18   # tau: drag torque at full throttle (m = tau s u n)
+  max_thrust_N: 13.0
+arms:
+  - position_m: [0.1543, 0.0000, 0.1091]
+    rotation_axis: [0.816496, 0.000000, 0.577352]
+    thrust_at_zero: [-0.408248, 0.707107, 0.577350]
+    spin: -1
+  - position_m: [0.0772, 0.1336, -0.1091]
+    rotation_axis: [0.408248, 0.707106, -0.577352]
+    thrust_at_zero: [0.816497, 0.000000, 0.577350]
+    spin: 1
+  - position_m: [-0.0772, 0.1336, 0.1091]
+    rotation_axis: [-0.408248, 0.707106, 0.577352]
+    thrust_at_zero: [-0.408248, -0.707107, 0.577350]
+    spin: -1
+  - position_m: [-0.1543, 0.0000, -0.1091]
+    rotation_axis: [-0.816496, 0.000000, -0.577352]
+    thrust_at_zero: [-0.408248, 0.707107, 0.577350]
+    spin: 1
+  - position_m: [-0.0772, -0.1336, 0.1091]
+    rotation_axis: [-0.408248, -0.707106, 0.577352]
+    thrust_at_zero: [0.816497, 0.000000, 0.577350]
+    spin: -1
+  - position_m: [0.0772, -0.1336, -0.1091]
+    rotation_axis: [0.408248, -0.707106, -0.577352]
+    thrust_at_zero: [-0.408248, -0.707107, 0.577350]
+    spin: 1
+# Allocator settings of the flight software (paper Eqs. O, G, Alg. 1).
+allocator:
+  uw: 1.0          # weight of the sum of squared throttles
+  upw: 1.0e4       # weight of the quadratic penalty outside the throttle band
+  upl: 0.05        # throttle band lower edge
+  uph: 0.95        # throttle band upper edge
+  aw: 5.0e-6       # weight of the sum of squared arm velocities
+  apw: 5.0e-4      # weight of the penalty on arm speed above aph
+  aph_rad_s: 3.14  # arm speed bound
+  du_max: 0.05     # largest throttle change per iteration
+  da_max_rad: 0.05 # largest arm-angle change per iteration
+  tol_G: 1.0e-3
+  tol_O: 1.0e-3
+  max_iter: 16
+  max_fail: 4
+# Pose controller of the flight software (PID gains).
+pose_controller:
+  orientation: {P: 1.80, I: 3.60, D: 0.25, integral_limit_Nm: 0.8}
+  position: {P: 100, I: 200, D: 18, integral_limit_N: 10}

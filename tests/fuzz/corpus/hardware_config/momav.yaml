@@ -1,0 +1,17 @@
+# The MOMAV drone's actuator hardware on I2C (../shared/reference/hardware-protocol.md).
+# The codec (src/hardware/momav_codec.*) reads addresses, slots and permutations
+# from here; packet layouts are fixed by the firmware. docs/flight.md.
+bus: /dev/i2c-8
+motor_controller:
+  address: 0x09
+  # wire slot k of throttle[6], curr[6], rpm[6] belongs to arm slot_arms[k]
+  slot_arms: [1, 0, 5, 4, 3, 2]
+  failsafe_timeout_s: 0.25   # firmware stops the ESCs after this long without a throttle write
+arm_controllers:
+  - address: 0x10
+    slot_arms: [5, 4]        # setpoint1/position1 = arm 5, setpoint2/position2 = arm 4
+  - address: 0x11
+    slot_arms: [0, 3]
+  - address: 0x12
+    slot_arms: [1, 2]
+watchdog_hold_s: 0.2         # a controller keeps its watchdog flag raised this long
