@@ -47,6 +47,9 @@ Battery parse_battery_unchecked(const std::string& text, const std::string& orig
   const double cells = number("cells_series", true, 0), packs = number("packs_parallel", false, 1);
   if (cells != std::floor(cells)) throw InputError(origin, "cells_series", "must be a whole number");
   if (packs != std::floor(packs)) throw InputError(origin, "packs_parallel", "must be a whole number");
+  // Bounded so the conversion to int below is defined (fuzz_battery found 1e11).
+  if (cells > 1000) throw InputError(origin, "cells_series", "at most 1000");
+  if (packs > 1000) throw InputError(origin, "packs_parallel", "at most 1000");
   b.cells_series = int(cells);
   b.packs_parallel = int(packs);
   b.capacity_mAh = number("capacity_mAh", true, 0);
