@@ -34,10 +34,12 @@ option(MOMAV_PYTHON "build the Python module momav (pybind11) when its packages 
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 set(MOMAV_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+include(cmake/reliability.cmake)  # issue 15: MOMAV_SANITIZE, MOMAV_FUZZ
 add_subdirectory(src)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(tests/fuzz)  # issue 15: fuzz targets, and the ctest that runs them briefly
 if(MOMAV_PYTHON)
   add_subdirectory(python)
 endif()

@@ -122,7 +122,7 @@ void run(const Args& a) {
   const std::vector<RobustnessLevel> grid = default_robustness_grid(a.trajectories);
   // One job per (level, flight), handed out to the workers.
   const std::size_t n_jobs = grid.size() * std::size_t(a.flights);
-  std::vector<FlightOutcome> outcomes(n_jobs);
+  std::vector<RobustnessOutcome> outcomes(n_jobs);
   std::atomic<std::size_t> next{0};
   std::mutex err_mutex;
   std::string error;
@@ -163,7 +163,7 @@ void run(const Args& a) {
     long vn = 0;
     double peak_sum = 0;
     for (int k = 0; k < a.flights; ++k) {
-      const FlightOutcome& o = outcomes[L * a.flights + k];
+      const RobustnessOutcome& o = outcomes[L * a.flights + k];
       ++r.flights;
       if (o.fault) {
         ++r.faults;

@@ -21,7 +21,7 @@ std::vector<RobustnessLevel> default_robustness_grid(const std::vector<std::stri
   return g;
 }
 
-FlightOutcome fly_robustness(const RobustnessLevel& L, const RobustnessSettings& s, unsigned seed) {
+RobustnessOutcome fly_robustness(const RobustnessLevel& L, const RobustnessSettings& s, unsigned seed) {
   const auto w0 = std::chrono::steady_clock::now();
   SetpointTrajectoryOptions to;
   to.rest_s = s.rest_s;
@@ -49,7 +49,7 @@ FlightOutcome fly_robustness(const RobustnessLevel& L, const RobustnessSettings&
   };
   std::vector<True> truth;
   truth.reserve(std::size_t((sp.duration_s() + 2) * o.loop.rate_hz) + 16);
-  FlightOutcome out;
+  RobustnessOutcome out;
   f.run([&](double) {
     const auto& st = f.plant().state();
     // The estimate of the previous tick against the truth at that tick.

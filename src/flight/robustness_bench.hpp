@@ -24,7 +24,7 @@ struct RobustnessLevel {
 // occlusion; for each trajectory given.
 std::vector<RobustnessLevel> default_robustness_grid(const std::vector<std::string>& trajectories);
 
-struct FlightOutcome {
+struct RobustnessOutcome {
   bool fault = false;
   std::string fault_name;
   std::vector<double> position_error_mm, orientation_error_deg;  // armed ticks, vs the true state
@@ -44,6 +44,6 @@ struct RobustnessSettings {
 };
 
 // One seeded flight at a level (thread-safe: each call owns its simulation).
-FlightOutcome fly_robustness(const RobustnessLevel& level, const RobustnessSettings& s, unsigned seed);
+RobustnessOutcome fly_robustness(const RobustnessLevel& level, const RobustnessSettings& s, unsigned seed);
 
 }  // namespace momav
