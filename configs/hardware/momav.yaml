@@ -15,3 +15,13 @@ arm_controllers:
   - address: 0x12
     slot_arms: [1, 2]
 watchdog_hold_s: 0.2         # a controller keeps its watchdog flag raised this long
+# Actuator failure detection from telemetry (src/flight/failure_detector.hpp, docs/faults.md).
+failure_detection:
+  motor_min_throttle: 0.10                # motors commanded below this are not checked
+  motor_min_rpm_per_throttle: 8000        # failed: rpm < 8000 x throttle ...
+  motor_min_current_per_throttle_A: 8.0   # ... and current < 8 A x throttle ...
+  motor_hold_s: 0.02                      # ... for 20 ms
+  arm_max_error_rad: 0.25                 # jammed: > 0.25 rad from the set-point ...
+  arm_stalled_speed_rad_s: 0.5            # ... while turning slower than 0.5 rad/s ...
+  arm_hold_s: 0.04                        # ... for 40 ms
+  grace_after_arming_s: 0.3               # no checks right after arming

@@ -78,7 +78,7 @@ HullFacets cgal_zonotope_hull(const WrenchMap& map, const HoverLimits& limits) {
   // thousands of slivers.
   std::vector<QPoint> gen_lo(n), gen_hi(n);
   for (int j = 0; j < n; ++j) {
-    const CGAL::Gmpq hi(limits.max_thrust(j)), lo = limits.unidirectional ? CGAL::Gmpq(0) : -hi;
+    const CGAL::Gmpq hi(limits.max_thrust(j)), lo = limits.push_only(j) ? CGAL::Gmpq(0) : -hi;
     for (int i = 0; i < 6; ++i) {
       const CGAL::Gmpq a(map.matrix()(i, j));
       gen_lo[j][i] = lo * a;

@@ -35,7 +35,7 @@ std::vector<ArmBounds> arm_bounds(const WrenchMap& map, const HoverLimits& limit
     b.disk = af.arms[i].kind == ArmKind::Rotating;
     b.offset = map.offset(i);
     b.hi = c;
-    b.lo = b.disk ? -c : (limits.unidirectional ? 0.0 : -c);
+    b.lo = b.disk ? -c : (limits.push_only(i) ? 0.0 : -c);
     out.push_back(b);
   }
   return out;

@@ -34,6 +34,7 @@ struct Args {
   std::string pose = "natnet", natnet_version = "4.1", natnet_group = "239.255.42.99", natnet_interface = "0.0.0.0";
   int natnet_port = 1511, rigid_body_id = 1, udp_port = 5005;
   bool natnet_y_up = false;
+  std::vector<std::string> inject;  // --inject motor-out:ARM@T_S | arm-jam:ARM@T_S (simulation)
 };
 
 void print_line(const char* line, void*) { std::fprintf(stderr, "momav fly: %s\n", line); }
@@ -78,7 +79,28 @@ std::unique_ptr<SetpointSource> make_setpoints(const Args& a) {
       SetpointTrajectory(parse_trajectory_kind(a.trajectory, "--trajectory"), trajectory_options(a)));
 }
 
-int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s) {
+// Detected actuator failures (flight/failure_detector.hpp): at_s is the
+// injection time when the simulation injected that failure, else the onset
+// of the symptom.
+nlohmann::json detected_failures_json(const FailureDetector& det, const std::vector<InjectedFailure>& injected) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int k = 0; k < det.detected_count(); ++k) {
+    const DetectedFailure& f = det.detected(k);
+    double at = f.onset_s;
+    for (const InjectedFailure& i : injected)
+      if (i.applied && i.arm == f.arm && i.kind == f.kind) at = i.at_s;
+    nlohmann::json j = {{"kind", f.kind == FailureKind::MotorOut ? "motor-out" : "arm-jam"},
+                        {"arm", f.arm},
+                        {"at_s", at},
+                        {"detected_at_s", f.detected_at_s},
+                        {"symptom_onset_s", f.onset_s}};
+    if (f.kind == FailureKind::ArmJam) j["jam_angle_rad"] = f.jam_angle_rad;
+    out.push_back(j);
+  }
+  return out;
+}
+
+int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s, const nlohmann::json* failures = nullptr) {
   std::string path;
   if (!a.no_log) {
     const auto parent = std::filesystem::path(a.log).parent_path();
@@ -88,6 +110,7 @@ int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s) {
   }
   nlohmann::json j = summary(log, fault, path);
   j["wall_time_s"] = wall_s;
+  if (failures) j["detected_failures"] = *failures;
   if (a.json) {
     print_json(j);
   } else {
@@ -123,12 +146,14 @@ void run_sim(const Args& a) {
     throw InputError("", "--pose-latency-ms", fmt::format("at most {} control periods", SimPoseSource::kMaxLatencyTicks));
   o.pose.noise_position_m = a.pose_noise_mm * 1e-3;
   o.pose.noise_angle_rad = a.pose_noise_deg * M_PI / 180.0;
+  for (const std::string& text : a.inject) o.inject.push_back(parse_injected_failure(text, hw::kMomavArms));
   SimFlight f(o, *sp);
   f.log().set_sink(print_line, nullptr);
   const auto w0 = std::chrono::steady_clock::now();
   f.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-  set_exit_status(finish(a, f.log(), f.loop().fault(), wall));
+  const nlohmann::json failures = detected_failures_json(f.loop().failure_detector(), f.injected());
+  set_exit_status(finish(a, f.log(), f.loop().fault(), wall, &failures));
 }
 
 // Reads "arm" / "disarm" lines from stdin without blocking.
@@ -178,6 +203,7 @@ void run_hardware(const Args& a) {
   lo.min_battery_V = a.min_battery;
   lo.stale_pose_s = a.stale_pose_ms * 1e-3;
   lo.auto_arm = a.arm;
+  lo.failure_detection = hwc.failure_detection;
   const double limit = a.duration > 0 ? a.duration : sp->duration_s() + 600.0;
   log.reserve(std::size_t(limit * a.rate) + 16);
   FlightLoop loop(af, *alloc, pid, link, *pose, *sp, log, lo);
@@ -199,7 +225,8 @@ void run_hardware(const Args& a) {
     std::this_thread::sleep_until(next);
   }
   loop.shutdown();
-  set_exit_status(finish(a, log, loop.fault(), now_s()));
+  const nlohmann::json failures = detected_failures_json(loop.failure_detector(), {});
+  set_exit_status(finish(a, log, loop.fault(), now_s(), &failures));
 }
 
 void run(const Args& a) {
@@ -210,6 +237,7 @@ void run(const Args& a) {
   if (a.duration < 0 || !std::isfinite(a.duration)) throw InputError("", "--duration", "must be >= 0");
   if (a.rest < 0 || !std::isfinite(a.rest)) throw InputError("", "--rest", "must be >= 0");
   if (a.sim == !a.bus.empty()) throw InputError("", "--sim/--bus", "give exactly one of --sim or --bus /dev/i2c-N");
+  if (!a.sim && !a.inject.empty()) throw InputError("", "--inject", "only with --sim");
   if (a.sim)
     run_sim(a);
   else
@@ -235,6 +263,8 @@ void setup(CLI::App& parent) {
   c->add_option("--pose-latency-ms", a->pose_latency_ms, "simulation: motion-capture latency (whole control periods)");
   c->add_option("--pose-noise-mm", a->pose_noise_mm, "simulation: motion-capture position noise, sigma per axis");
   c->add_option("--pose-noise-deg", a->pose_noise_deg, "simulation: motion-capture orientation noise, sigma per axis");
+  c->add_option("--inject", a->inject,
+                "simulation: inject a failure, motor-out:ARM@T_S or arm-jam:ARM@T_S (repeatable)");
   c->add_flag("--fast", a->fast, "simulation: run faster than real time (same fixed step)");
   c->add_option("--duration", a->duration, "stop after this many seconds (0: the trajectory's length)");
   c->add_option("--log", a->log, "CSV flight log")->capture_default_str();

@@ -1,4 +1,5 @@
 // momav size: motor, slip-ring and battery sizing for an airframe (docs/sizing.md).
+#include <fmt/format.h>
 #include <iostream>
 
 #include "cli/command_registry.hpp"
@@ -7,6 +8,7 @@
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
 #include "io/progress.hpp"
+#include "sizing/failure_sizing.hpp"
 #include "sizing/hover_envelope.hpp"
 #include "sizing/motor_model.hpp"
 #include "sizing/sizing.hpp"
@@ -19,6 +21,7 @@ struct Args {
   std::string geometry, motor, battery, slipring = "none";
   double mass = 0, margin = 1.5, rating = 0, slipring_eff = 0, other_power = 0;
   int sphere = 2000;
+  int survive_failures = 0;
   bool json = false;
 };
 
@@ -44,6 +47,13 @@ void run(const Args& a) {
   if (a.sphere < 0 || a.sphere > 1000000) throw InputError("", "--sphere", "must be in 0..1000000");
   sizing::EnvelopeOptions eo;
   eo.sphere_points = a.sphere;
+  if (a.survive_failures != 0 && a.survive_failures != 1)
+    throw InputError("", "--survive-failures", "must be 0 or 1 (single motor failures)");
+  if (a.survive_failures == 1) {
+    const sizing::FailureThrust ft = sizing::worst_single_failure_thrust(af);
+    in.failure_thrust_per_weight = ft.thrust_per_weight;
+    in.failure_case = ft.worst_case + fmt::format(" (roll {:.0f} pitch {:.0f} deg, {} grid)", ft.roll_deg, ft.pitch_deg, ft.grid);
+  }
   const sizing::HoverEnvelope env = sizing::hover_envelope(af, eo);
   const sizing::SizingResult r = sizing::size_airframe(af, env, motor, in);
   for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
@@ -66,6 +76,9 @@ void setup(CLI::App& parent) {
                 "relative thrust efficiency with the rings (default: from the motor file)");
   c->add_option("--other-power", args->other_power, "other loads on the battery (avionics, servos), W");
   c->add_option("--sphere", args->sphere, "extra sphere orientations for the X2 extremes (besides the paper grid)")
+      ->capture_default_str();
+  c->add_option("--survive-failures", args->survive_failures,
+                "1: the motor must also carry the worst single motor failure (momav faults)")
       ->capture_default_str();
   c->add_flag("--json", args->json, "print the result as JSON on stdout");
   c->callback([args] { run(*args); });

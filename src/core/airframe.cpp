@@ -34,6 +34,25 @@ namespace {
 bool is_unit(const Eigen::Vector3d& v) { return std::abs(v.norm() - 1.0) < 1e-9; }
 }  // namespace
 
+int actuation_rank(const Airframe& a) {
+  // The effectiveness (force per unit thrust, torque per unit thrust with
+  // positions scaled to unit mean arm length); rank 6 = fully actuated.
+  if (a.arms.empty()) return 0;
+  double mean_r = 0;
+  for (const auto& arm : a.arms) mean_r += arm.position_m.norm();
+  mean_r /= a.arm_count();
+  if (!(mean_r > 0)) mean_r = 1;
+  WrenchMap map(a, WrenchMap::Options{false});
+  Eigen::MatrixXd A = map.matrix();
+  A.bottomRows<3>() /= mean_r;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+  const auto& s = svd.singularValues();
+  int rank = 0;
+  for (int k = 0; k < s.size(); ++k)
+    if (s(k) > 1e-6 * s(0)) ++rank;
+  return rank;
+}
+
 void validate_airframe(const Airframe& a) {
   const std::string& file = a.source_file.empty() ? a.name : a.source_file;
   if (a.arms.empty()) throw InputError(file, "arms", "no arms");
@@ -53,20 +72,10 @@ void validate_airframe(const Airframe& a) {
     }
     if (!(arm.max_thrust_N > 0)) throw InputError(file, f + ".max_thrust_N", "must be > 0");
   }
-  // Full actuation: the effectiveness (force per unit thrust, torque per unit
-  // thrust with positions scaled to unit mean arm length) must have rank 6.
   double mean_r = 0;
   for (const auto& arm : a.arms) mean_r += arm.position_m.norm();
-  mean_r /= a.arm_count();
   if (!(mean_r > 0)) throw InputError(file, "arms", "all arm positions are at the centre");
-  WrenchMap map(a, WrenchMap::Options{false});
-  Eigen::MatrixXd A = map.matrix();
-  A.bottomRows<3>() /= mean_r;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
-  const auto& s = svd.singularValues();
-  int rank = 0;
-  for (int k = 0; k < s.size(); ++k)
-    if (s(k) > 1e-6 * s(0)) ++rank;
+  const int rank = actuation_rank(a);
   if (rank < 6)
     throw InputError(file, "arms",
                      fmt::format("not fully actuated: only {} independent wrench directions (6 needed)", rank));

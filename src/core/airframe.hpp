@@ -71,5 +71,9 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& origin)
 // Structural checks shared by the loader and programmatic construction:
 // unit vectors, orthogonality, full actuation. Throws InputError.
 void validate_airframe(const Airframe& a);
+// Number of independent wrench directions the arms span (6 = fully actuated):
+// singular values of the 6 x dof effectiveness (torque rows over the mean arm
+// length) above 1e-6 of the largest. No validation, works on any arm list.
+int actuation_rank(const Airframe& a);
 
 }  // namespace momav

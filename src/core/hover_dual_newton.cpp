@@ -45,7 +45,7 @@ class Dual {
         max_objective_ += c * c;
       } else {
         s.hi = c;
-        s.lo = limits.unidirectional ? 0.0 : -c;
+        s.lo = limits.push_only(i) ? 0.0 : -c;
         max_objective_ += std::max(s.lo * s.lo, s.hi * s.hi);
       }
     }

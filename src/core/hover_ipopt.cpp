@@ -50,7 +50,7 @@ class HoverTNLP : public Ipopt::TNLP {
       const int o = map_.offset(i);
       const double fmax = limits_.has_max_thrust() ? limits_.max_thrust(i) : INFINITY;
       x_u[o] = std::isfinite(fmax) ? fmax : kInf;
-      x_l[o] = limits_.unidirectional ? 0.0 : (std::isfinite(fmax) ? -fmax : -kInf);
+      x_l[o] = limits_.push_only(i) ? 0.0 : (std::isfinite(fmax) ? -fmax : -kInf);
     }
     for (int r = 0; r < 6; ++r) g_l[r] = g_u[r] = target_(r);
     for (std::size_t d = 0; d < disks_.size(); ++d) {

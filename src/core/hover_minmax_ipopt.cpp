@@ -57,7 +57,7 @@ class MinMaxTNLP : public Ipopt::TNLP {
       const int o = map_.offset(i);
       const double fmax = limits_.has_max_thrust() ? limits_.max_thrust(i) : INFINITY;
       x_u[o] = std::isfinite(fmax) ? fmax : kBig;
-      x_l[o] = limits_.unidirectional ? 0.0 : (std::isfinite(fmax) ? -fmax : -kBig);
+      x_l[o] = limits_.push_only(i) ? 0.0 : (std::isfinite(fmax) ? -fmax : -kBig);
     }
     for (int r = 0; r < 6; ++r) g_l[r] = g_u[r] = target_(r);
     for (int i = 0; i < arms(); ++i) g_l[6 + i] = -kBig, g_u[6 + i] = 0;

@@ -36,7 +36,7 @@ bool HoverProblem::within_limits(const DofVector& w, double tol) const {
   for (int i = 0; i < af.arm_count(); ++i) {
     const int o = map_->offset(i);
     if (af.arms[i].kind == ArmKind::Fixed) {
-      if (limits_.unidirectional && w(o) < -tol) return false;
+      if (limits_.push_only(i) && w(o) < -tol) return false;
       if (limits_.has_max_thrust() && std::abs(w(o)) > limits_.max_thrust(i) * (1 + tol) + tol) return false;
     } else if (limits_.has_max_thrust()) {
       if (std::hypot(w(o), w(o + 1)) > limits_.max_thrust(i) * (1 + tol) + tol) return false;

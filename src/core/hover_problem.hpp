@@ -13,6 +13,7 @@
 // (core/hover_dual_newton.hpp) and falls back to Ipopt only when it cannot
 // decide. Objective MinMax minimizes the largest thrust instead
 // (core/hover_minmax.hpp); Ipopt forces its Ipopt epigraph form.
+#include <cstdint>
 #include <string>
 
 #include "core/wrench_map.hpp"
@@ -20,11 +21,15 @@
 namespace momav {
 
 struct HoverLimits {
-  bool unidirectional = false;
+  bool unidirectional = false;  // every fixed-tilt arm pushes only (w_i >= 0)
+  // Bit i: fixed-tilt arm i pushes only, whatever `unidirectional` says (a
+  // jammed rotating arm, core/actuator_failures.hpp).
+  std::uint32_t push_only_arms = 0;
+  bool push_only(int arm) const { return unidirectional || ((push_only_arms >> arm) & 1u); }
   // Per-arm thrust limit in the units of the target force (infinite = none).
   ArmVector max_thrust;  // empty = no limit
   bool has_max_thrust() const { return max_thrust.size() > 0; }
-  bool any() const { return unidirectional || has_max_thrust(); }
+  bool any() const { return unidirectional || push_only_arms != 0 || has_max_thrust(); }
 };
 
 enum class HoverStatus { Optimal, Infeasible, SolverFailed };

@@ -3,6 +3,7 @@
 #include "flight/allocation_model.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -46,14 +47,40 @@ AllocationModel::AllocationModel(const Airframe& airframe, const AllocatorSettin
     Ez_.col(i) = mu_ * map_.matrix().col(map_.offset(i));
     Ey_.col(i) = mu_ * map_.matrix().col(map_.offset(i) + 1);
   }
-  // Least norm over (c, s): target = M x with M = [..., Ez_i, Ey_i, ...].
+  Ez0_ = Ez_;
+  Ey0_ = Ey_;
+  build_pseudoinverse();
+}
+
+// Least norm over (c, s): target = M x with M = [..., Ez_i, Ey_i, ...]; a
+// jammed arm has the single column e_i(jam angle). With failures the map
+// may lose rank, so a tiny damping keeps the 6 x 6 solve regular.
+void AllocationModel::build_pseudoinverse() {
   EffectivenessMatrix M(6, 2 * n_);
   for (int i = 0; i < n_; ++i) {
-    M.col(2 * i) = Ez_.col(i);
-    M.col(2 * i + 1) = Ey_.col(i);
+    if (arm_jammed(i)) {
+      M.col(2 * i) = std::cos(jam_angle(i)) * Ez_.col(i) + std::sin(jam_angle(i)) * Ey_.col(i);
+      M.col(2 * i + 1).setZero();
+    } else {
+      M.col(2 * i) = Ez_.col(i);
+      M.col(2 * i + 1) = Ey_.col(i);
+    }
   }
-  const Eigen::Matrix<double, 6, 6> MMt = M * M.transpose();
+  Eigen::Matrix<double, 6, 6> MMt = M * M.transpose();
+  if (failures_.any()) MMt.diagonal().array() += 1e-12 * MMt.trace();
   P_ = M.transpose() * MMt.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
+}
+
+void AllocationModel::set_failures(const ActuatorFailures& f) {
+  failures_ = f;
+  Ez_ = Ez0_;
+  Ey_ = Ey0_;
+  for (int i = 0; i < n_; ++i)
+    if (f.motor_failed(i)) {
+      Ez_.col(i).setZero();
+      Ey_.col(i).setZero();
+    }
+  build_pseudoinverse();
 }
 
 void AllocationModel::throttle_penalty(double u, double& p, double& dp, double& ddp) const {
@@ -92,8 +119,13 @@ double AllocationModel::objective(const ArmVector& u, const ArmVector& a, const 
                                   double dt) const {
   double O = 0, p, dp, ddp;
   for (int i = 0; i < n_; ++i) {
-    throttle_penalty(u(i), p, dp, ddp);
-    O += p;
+    if (motor_failed(i)) {
+      O += settings_.uw * u(i) * u(i);
+    } else {
+      throttle_penalty(u(i), p, dp, ddp);
+      O += p;
+    }
+    if (arm_jammed(i)) continue;
     velocity_penalty((a(i) - a_prev(i)) / dt, p, dp, ddp);
     O += p;
   }
@@ -109,10 +141,19 @@ void AllocationModel::objective_derivatives(const ArmVector& u, const ArmVector&
   d.O = 0;
   double p, dp, ddp;
   for (int i = 0; i < n_; ++i) {
-    throttle_penalty(u(i), p, dp, ddp);
+    if (motor_failed(i)) {  // no band: the throttle rests at 0
+      p = settings_.uw * u(i) * u(i), dp = 2 * settings_.uw * u(i), ddp = 2 * settings_.uw;
+    } else {
+      throttle_penalty(u(i), p, dp, ddp);
+    }
     d.O += p;
     d.Ou(i) = dp;
     d.Ouu(i) = ddp;
+    if (arm_jammed(i)) {  // fixed angle: no gradient, unit curvature keeps the KKT matrix regular
+      d.Oa(i) = 0;
+      d.Oaa(i) = 1.0;
+      continue;
+    }
     velocity_penalty((a(i) - a_prev(i)) / dt, p, dp, ddp);
     d.O += p;
     d.Oa(i) = dp / dt;
@@ -122,7 +163,10 @@ void AllocationModel::objective_derivatives(const ArmVector& u, const ArmVector&
 
 Wrench AllocationModel::wrench(const ArmVector& u, const ArmVector& a) const {
   Wrench w = Wrench::Zero();
-  for (int i = 0; i < n_; ++i) w += u(i) * (std::cos(a(i)) * Ez_.col(i) + std::sin(a(i)) * Ey_.col(i));
+  for (int i = 0; i < n_; ++i) {
+    const double ai = angle(a, i);
+    w += u(i) * (std::cos(ai) * Ez_.col(i) + std::sin(ai) * Ey_.col(i));
+  }
   return w;
 }
 
@@ -133,10 +177,17 @@ void AllocationModel::constraint_jacobian(const ArmVector& u, const ArmVector& a
   if (Gua) Gua->resize(6, n_);
   if (Gaa) Gaa->resize(6, n_);
   for (int i = 0; i < n_; ++i) {
-    const double c = std::cos(a(i)), s = std::sin(a(i));
+    const double ai = angle(a, i);
+    const double c = std::cos(ai), s = std::sin(ai);
     const Wrench e = c * Ez_.col(i) + s * Ey_.col(i);
     const Wrench de = -s * Ez_.col(i) + c * Ey_.col(i);
     Gu.col(i) = e;
+    if (arm_jammed(i)) {
+      Ga.col(i).setZero();
+      if (Gua) Gua->col(i).setZero();
+      if (Gaa) Gaa->col(i).setZero();
+      continue;
+    }
     Ga.col(i) = u(i) * de;
     if (Gua) Gua->col(i) = de;
     if (Gaa) Gaa->col(i) = -u(i) * e;
@@ -149,6 +200,16 @@ void AllocationModel::pseudoinverse(const Wrench& target, const ArmVector* a_ref
   u.resize(n_);
   a.resize(n_);
   for (int i = 0; i < n_; ++i) {
+    if (motor_failed(i)) {
+      u(i) = 0;
+      a(i) = a_ref ? (*a_ref)(i) : (arm_jammed(i) ? jam_angle(i) : 0.0);
+      continue;
+    }
+    if (arm_jammed(i)) {
+      u(i) = std::max(0.0, x(2 * i));
+      a(i) = jam_angle(i);
+      continue;
+    }
     u(i) = std::hypot(x(2 * i), x(2 * i + 1));
     const double ang = std::atan2(x(2 * i + 1), x(2 * i));
     a(i) = a_ref ? unwrap_near(ang, (*a_ref)(i)) : ang;

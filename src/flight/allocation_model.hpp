@@ -15,6 +15,7 @@
 // Fixed-capacity Eigen types; nothing here allocates.
 #include <Eigen/Core>
 
+#include "core/actuator_failures.hpp"
 #include "core/airframe.hpp"
 #include "core/wrench_map.hpp"
 #include "flight/allocator_settings.hpp"
@@ -65,7 +66,24 @@ class AllocationModel {
   // a_ref when given.
   void pseudoinverse(const Wrench& target, const ArmVector* a_ref, ArmVector& u, ArmVector& a) const;
 
+  // Failed actuators (core/actuator_failures.hpp), the allocator's view:
+  // a failed motor's columns E_zi, E_yi are zero (its throttle has no
+  // effect and no throttle band; the allocator holds it at 0); a jammed arm's
+  // angle is fixed at its jam angle (G_a, G_ua, G_aa columns zero, e_i at the
+  // jam angle whatever a_i says), its motor a push-only fixed thruster. The
+  // pseudoinverse returns u = 0 and the reference angle for a failed motor,
+  // u = max(0, c) and the jam angle for a jammed arm. Does not allocate.
+  void set_failures(const ActuatorFailures& f);
+  const ActuatorFailures& failures() const { return failures_; }
+  bool motor_failed(int i) const { return failures_.motor_failed(i); }
+  bool arm_jammed(int i) const { return failures_.jammed(i) && !failures_.motor_failed(i); }
+  double jam_angle(int i) const { return failures_.jam_angle_rad[std::size_t(i)]; }
+
  private:
+  void build_pseudoinverse();
+  double angle(const ArmVector& a, int i) const { return arm_jammed(i) ? jam_angle(i) : a(i); }
+  ActuatorFailures failures_;
+  ArmJacobian Ez0_, Ey0_;  // intact columns
   const Airframe* airframe_;
   AllocatorSettings settings_;
   WrenchMap map_;

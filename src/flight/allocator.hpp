@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 
+#include "core/actuator_failures.hpp"
 #include "core/airframe.hpp"
 #include "core/wrench_map.hpp"
 #include "flight/allocator_settings.hpp"
@@ -74,6 +75,15 @@ class Allocator {
   // against them.
   virtual void reset(const ArmVector& arm_angle_rad) = 0;
   virtual const AllocatorOutput& last() const = 0;
+  // Failed actuators (core/actuator_failures.hpp, e.g. from
+  // flight/failure_detector.hpp): from the next solve on, a failed motor's
+  // throttle is held at 0 and a jammed arm at its jam angle, its motor a
+  // push-only fixed-tilt thruster. No re-initialisation: the next solve
+  // continues from the previous output (with the failed motor's throttle
+  // zeroed and the jammed arm at its jam angle). Kept across reset().
+  // Does not allocate.
+  virtual void set_failures(const ActuatorFailures& failures) = 0;
+  virtual const ActuatorFailures& failures() const = 0;
   virtual const AllocatorStats& stats() const = 0;
   virtual bool fault() const { return last().fault; }
   virtual const char* name() const = 0;  // "sqp", "sqp-paper" or "pinv"

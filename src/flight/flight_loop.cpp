@@ -10,7 +10,8 @@ namespace momav {
 
 FlightLoop::FlightLoop(const Airframe& af, Allocator& alloc, PoseController& pid, hw::MomavLink& link,
                        PoseSource& pose, const SetpointSource& sp, FlightLog& log, FlightLoopOptions o)
-    : af_(af), alloc_(alloc), pid_(pid), link_(link), pose_(pose), sp_(sp), log_(log), o_(o) {}
+    : af_(af), alloc_(alloc), pid_(pid), link_(link), pose_(pose), sp_(sp), log_(log), o_(o),
+      detector_(o.failure_detection) {}
 
 void FlightLoop::latch(Fault f, double now, const char* detail) {
   if (!arming_.latch(f)) return;
@@ -113,6 +114,7 @@ bool FlightLoop::tick(double now) {
       ArmVector a(af_.arm_count());
       for (int i = 0; i < af_.arm_count(); ++i) a[i] = hw_.arm_position_rad[i];
       alloc_.reset(a);
+      detector_.on_armed(now);
       log_.event(now, "armed");
     }
   }
@@ -153,6 +155,18 @@ bool FlightLoop::tick(double now) {
   // Hardware: outputs, then telemetry.
   write_outputs(now);
   if (arming_.fault() != Fault::I2cFailure) check_link(link_.read_state(hw_), now);
+
+  // Actuator failures: the allocator drops what the telemetry shows failed.
+  const int known_failures = detector_.detected_count();
+  if (arming_.armed() && arming_.fault() == Fault::None && detector_.update(now, throttle_, arm_sp_, hw_)) {
+    alloc_.set_failures(detector_.failures());
+    for (int k = known_failures; k < detector_.detected_count(); ++k) {
+      const DetectedFailure& f = detector_.detected(k);
+      std::snprintf(d, sizeof d, "FAILURE %s on arm %d detected (symptom since %.3f s); allocator reconfigured",
+                    f.kind == FailureKind::MotorOut ? "motor out" : "arm jam", f.arm, f.onset_s);
+      log_.event(now, d);
+    }
+  }
 
   // Battery and watchdog.
   if (arming_.fault() != Fault::I2cFailure) {

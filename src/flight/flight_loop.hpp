@@ -14,6 +14,7 @@
 #include "core/airframe.hpp"
 #include "flight/allocator.hpp"
 #include "flight/arming_state.hpp"
+#include "flight/failure_detector.hpp"
 #include "flight/flight_log.hpp"
 #include "flight/pose_controller.hpp"
 #include "flight/pose_source.hpp"
@@ -31,6 +32,9 @@ struct FlightLoopOptions {
   double watchdog_window_s = 2.0;
   bool auto_arm = false;         // arm once, as soon as allowed (simulation, tests)
   bool poll_interrupt = true;    // treat io::interrupted() as a fault (SIGINT/SIGTERM)
+  // Actuator failure detection (flight/failure_detector.hpp); a detected
+  // failure is logged and handed to the allocator, which drops it.
+  hw::FailureDetectionConfig failure_detection;
 };
 
 class FlightLoop {
@@ -55,6 +59,7 @@ class FlightLoop {
   const hw::HardwareState& hardware_state() const { return hw_; }
   const hw::ArmArray& commanded_throttle() const { return throttle_; }
   double armed_time_s() const { return t_armed_; }
+  const FailureDetector& failure_detector() const { return detector_; }
 
   double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
 
@@ -88,6 +93,7 @@ class FlightLoop {
   hw::ArmArray throttle_{}, arm_sp_{};
   bool have_arm_sp_ = false;
   bool done_ = false;
+  FailureDetector detector_;
 };
 
 }  // namespace momav

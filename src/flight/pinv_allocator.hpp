@@ -19,6 +19,8 @@ class PinvAllocator final : public Allocator {
   void reset(const ArmVector& arm_angle_rad) override;
   const AllocatorOutput& last() const override { return out_; }
   const AllocatorStats& stats() const override { return stats_; }
+  void set_failures(const ActuatorFailures& failures) override { model_.set_failures(failures); }
+  const ActuatorFailures& failures() const override { return model_.failures(); }
   const char* name() const override { return "pinv"; }
   const AllocationModel& model() const { return model_; }
 

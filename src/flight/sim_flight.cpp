@@ -72,6 +72,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   pose_ = std::make_unique<SimPoseSource>(*plant_, o.pose);
   FlightLoopOptions lo = o.loop;
   lo.auto_arm = true;
+  lo.failure_detection = hw_.failure_detection;
   loop_ = std::make_unique<FlightLoop>(airframe_, *alloc_, *pid_, *link_, *pose_, sp_, log_, lo);
   const double limit = o.max_duration_s > 0 ? o.max_duration_s : sp.duration_s() + 1.0;
   log_.reserve(std::size_t(limit * lo.rate_hz) + 16);
@@ -90,6 +91,7 @@ void SimFlight::run(const std::function<void(double)>& on_tick) {
   while (plant_->time_s() < limit) {
     const double t = plant_->time_s();
     if (on_tick) on_tick(t);
+    apply_due_failures(o_.inject, t, *plant_);
     ++ticks_;
     const bool go = loop_->tick(t);
     if (!go || loop_->fault() == Fault::Signal) break;

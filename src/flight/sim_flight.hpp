@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "flight/fault_injection.hpp"
 #include "flight/flight_loop.hpp"
 #include "hardware/hardware_config.hpp"
 #include "sim/momav_plant.hpp"
@@ -52,6 +53,7 @@ struct SimFlightOptions {
   SimPoseOptions pose;
   bool fast = true;
   double max_duration_s = 0;  // 0: the trajectory's duration + 1 s
+  std::vector<InjectedFailure> inject;  // failures injected into the plant at their times
 };
 
 class SimFlight {
@@ -70,6 +72,7 @@ class SimFlight {
   const Airframe& airframe() const { return airframe_; }
   Allocator& allocator() { return *alloc_; }
   long ticks() const { return ticks_; }
+  const std::vector<InjectedFailure>& injected() const { return o_.inject; }
 
  private:
   SimFlightOptions o_;

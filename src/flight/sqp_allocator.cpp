@@ -314,4 +314,15 @@ const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
   return out_;
 }
 
+// Failed actuators: the model drops them; the warm start is made consistent
+// (failed throttle 0, jammed arm at its angle) so the next solve carries on
+// from the previous output with its multipliers.
+void SqpAllocator::set_failures(const ActuatorFailures& f) {
+  model_.set_failures(f);
+  for (int i = 0; i < model_.arms(); ++i) {
+    if (model_.motor_failed(i)) u_(i) = out_.throttle(i) = 0;
+    if (model_.arm_jammed(i)) a_(i) = out_.arm_angle_rad(i) = a_prev_(i) = model_.jam_angle(i);
+  }
+}
+
 }  // namespace momav

@@ -29,6 +29,8 @@ class SqpAllocator final : public Allocator {
   void reset(const ArmVector& arm_angle_rad) override;
   const AllocatorOutput& last() const override { return out_; }
   const AllocatorStats& stats() const override { return stats_; }
+  void set_failures(const ActuatorFailures& failures) override;
+  const ActuatorFailures& failures() const override { return model_.failures(); }
   const char* name() const override {
     return model_.settings().variant == SqpVariant::Paper ? "sqp-paper" : "sqp";
   }

@@ -87,6 +87,36 @@ HardwareConfig parse_hardware_config(const std::string& text, const std::string&
       if (!seen_arms.insert(a).second) throw InputError(file, f + ".slot_arms", fmt::format("arm {} assigned twice", a));
   }
   if (root["watchdog_hold_s"]) c.watchdog_hold_s = read_positive(file, root["watchdog_hold_s"], "watchdog_hold_s");
+  if (const YAML::Node fd = root["failure_detection"]) {
+    if (!fd.IsMap()) throw InputError(file, "failure_detection", "expected a mapping");
+    FailureDetectionConfig& d = c.failure_detection;
+    const std::pair<const char*, double*> keys[] = {
+        {"motor_min_throttle", &d.motor_min_throttle},
+        {"motor_min_rpm_per_throttle", &d.motor_min_rpm_per_throttle},
+        {"motor_min_current_per_throttle_A", &d.motor_min_current_per_throttle_A},
+        {"motor_hold_s", &d.motor_hold_s},
+        {"arm_max_error_rad", &d.arm_max_error_rad},
+        {"arm_stalled_speed_rad_s", &d.arm_stalled_speed_rad_s},
+        {"arm_hold_s", &d.arm_hold_s},
+        {"grace_after_arming_s", &d.grace_after_arming_s}};
+    for (const auto& kv : fd) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string field = "failure_detection." + key;
+      if (key == "enabled") {
+        try {
+          d.enabled = kv.second.as<bool>();
+        } catch (const YAML::Exception&) {
+          throw InputError(file, field, "expected true or false");
+        }
+        continue;
+      }
+      bool known = false;
+      for (const auto& [name, ptr] : keys)
+        if (key == name) *ptr = read_positive(file, kv.second, field), known = true;
+      if (!known) throw InputError(file, field, "unknown key");
+    }
+    if (d.motor_min_throttle >= 1) throw InputError(file, "failure_detection.motor_min_throttle", "must be below 1");
+  }
   return c;
 }
 

@@ -26,6 +26,10 @@ void ArmActuator::step(double setpoint) {
     head_ = (head_ + 1) % delay_steps_;
   }
   if (!std::isfinite(delayed)) delayed = angle_;
+  if (jammed_) {
+    velocity_ = 0;
+    return;
+  }
   // Exact for the linear region within one step, clamped to v_max.
   const double err = delayed - angle_;
   const double frac = 1.0 - std::exp(-p_.gain_1_s * dt_);

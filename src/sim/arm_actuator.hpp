@@ -26,6 +26,10 @@ class ArmActuator {
   void step(double setpoint_rad);
   // Set angle and the delay line to `a` (at rest).
   void reset(double angle_rad);
+  // Fault injection: the arm stops where it is and no longer follows its
+  // set-point (`momav fly --inject arm-jam`).
+  void jam() { jammed_ = true; velocity_ = 0; }
+  bool jammed() const { return jammed_; }
   double angle() const { return angle_; }
   double velocity() const { return velocity_; }
   // The PID output the firmware would report: velocity / v_max in [-1, 1].
@@ -39,6 +43,7 @@ class ArmActuator {
   std::array<double, kMaxDelaySteps> line_{};
   int head_ = 0;
   double angle_ = 0, velocity_ = 0;
+  bool jammed_ = false;
 };
 
 }  // namespace momav::sim

@@ -53,6 +53,10 @@ class MomavPlant {
   const MotorModel& motor(int i) const { return motors_[i]; }
   // Battery open-circuit voltage (fault injection: a flat battery).
   void set_battery_voltage(double v) { opts_.battery_open_circuit_V = v; }
+  // Fault injection (sim/motor_model.hpp, sim/arm_actuator.hpp): arm i's
+  // motor stops, or arm i jams where it is.
+  void fail_motor(int arm) { motors_.at(std::size_t(arm)).fail(); }
+  void jam_arm(int arm) { arms_.at(std::size_t(arm)).jam(); }
   // Body-frame force and torque the actuators produce right now.
   void actuator_wrench(Eigen::Vector3d& force_b, Eigen::Vector3d& torque_b) const;
 

@@ -8,7 +8,7 @@
 namespace momav::sim {
 
 void MotorModel::step(double u, double dt) {
-  u = std::isfinite(u) ? std::clamp(u, 0.0, 1.0) : 0.0;
+  u = std::isfinite(u) && !failed_ ? std::clamp(u, 0.0, 1.0) : 0.0;
   if (p_.time_constant_s <= 0) {
     u_eff_ = u;
   } else {

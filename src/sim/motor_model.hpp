@@ -29,6 +29,10 @@ class MotorModel {
   explicit MotorModel(MotorParams p = {}) : p_(p) {}
   void step(double throttle, double dt_s);
   void reset(double throttle = 0) { u_eff_ = throttle; }
+  // Fault injection: the motor stops (the propeller spins down with the
+  // lag as if commanded 0, whatever the throttle); `momav fly --inject motor-out`.
+  void fail() { failed_ = true; }
+  bool failed() const { return failed_; }
   double thrust_N() const;
   double torque_Nm() const;  // magnitude, along s_i n_i
   double current_A() const;
@@ -39,6 +43,7 @@ class MotorModel {
  private:
   MotorParams p_;
   double u_eff_ = 0;
+  bool failed_ = false;
 };
 
 }  // namespace momav::sim

@@ -47,6 +47,13 @@ SizingResult size_airframe(const Airframe& af, const HoverEnvelope& env, const M
   // Hover thrust per motor (paper Eq. 3 solved for the largest motor thrust).
   r.hover_thrust_N = {r.weight_N / (r.motors * env.x2.max), r.weight_N / (r.motors * env.x2.min)};
   r.required_max_thrust_N = in.margin * r.hover_thrust_N.max;
+  if (in.failure_thrust_per_weight) {
+    r.failure_hover_thrust_N = *in.failure_thrust_per_weight * r.weight_N;
+    r.required_max_thrust_N = std::max(r.required_max_thrust_N, *r.failure_hover_thrust_N);
+    if (!std::isfinite(*r.failure_hover_thrust_N))
+      r.warnings.push_back(fmt::format("{} leaves the airframe unable to hover at some orientation with any motor",
+                                       in.failure_case));
+  }
   r.can_hover = r.hover_thrust_N.max <= r.motor_thrust_N.max;
   if (r.hover_thrust_N.min > r.motor_thrust_N.max)
     r.warnings.push_back(fmt::format("cannot hover at any orientation: {:.2f} kg needs {:.2f} N per motor even at best "

@@ -42,6 +42,11 @@ struct SizingInput {
   std::optional<double> slipring_rating_A;
   std::optional<Battery> battery;
   double other_power_W = 0;  // avionics, servos: added to the hover power
+  // --survive-failures 1 (sizing/failure_sizing.hpp): the worst single
+  // failure's per-motor hover thrust in units of the weight; the required
+  // max thrust is then at least that.
+  std::optional<double> failure_thrust_per_weight;
+  std::string failure_case;  // which failure, for the report
 };
 
 struct SizingResult {
@@ -51,6 +56,7 @@ struct SizingResult {
   X2Range x2;
   Interval hover_thrust_N;  // per motor
   double required_max_thrust_N = 0;
+  std::optional<double> failure_hover_thrust_N;  // with --survive-failures
   Interval motor_thrust_N;  // fitted range at voltage_V
   bool can_hover = false, motor_ok = false;
   std::optional<Interval> hover_throttle, hover_current_A;

@@ -29,6 +29,11 @@ nlohmann::json sizing_json(const SizingResult& r, const SizingInput& in) {
   j["hover_thrust_per_motor_N"] = range(r.hover_thrust_N);
   j["margin"] = in.margin;
   j["required_max_thrust_per_motor_N"] = r.required_max_thrust_N;
+  if (r.failure_hover_thrust_N) {
+    j["survive_failures"] = 1;
+    j["failure_case"] = in.failure_case;
+    j["failure_hover_thrust_per_motor_N"] = opt(r.failure_hover_thrust_N);
+  }
   j["motor_thrust_range_N"] = range(r.motor_thrust_N);
   j["can_hover"] = r.can_hover;
   j["motor_ok"] = r.motor_ok;
@@ -67,6 +72,9 @@ std::string sizing_text(const SizingResult& r, const SizingInput& in) {
   o << fmt::format("  required max thrust      {:.2f} N (margin {:.2f}); motor gives {:.2f} .. {:.2f} N -> {}\n",
                    r.required_max_thrust_N, in.margin, r.motor_thrust_N.min, r.motor_thrust_N.max,
                    r.motor_ok ? "OK" : "NOT OK");
+  if (r.failure_hover_thrust_N)
+    o << fmt::format("  worst single failure     {} needs {} N per motor to hover (required max thrust includes it)\n",
+                     in.failure_case, num(r.failure_hover_thrust_N, "{:.2f}"));
   if (r.hover_throttle)
     o << fmt::format("  hover throttle           {:.3f} .. {:.3f}\n", r.hover_throttle->min, r.hover_throttle->max);
   if (r.hover_current_A)

@@ -1,0 +1,182 @@
+// momav faults GEOMETRY: what the airframe can still do with a motor out or
+// an arm jammed (analysis/fault_analysis.hpp). Exit 3 when some single
+// failure leaves it unable to hover at some orientation within the limits.
+#include <cmath>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "analysis/fault_analysis.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/common.hpp"
+#include "core/airframe.hpp"
+#include "core/rotation.hpp"
+#include "io/data_paths.hpp"
+#include "io/errors.hpp"
+
+namespace momav::cli {
+namespace {
+
+struct Args {
+  std::string geometry;
+  std::string grid = "paper";
+  std::string objective = "least-squares";
+  double mass = 0, max_thrust = 0;
+  bool file_limits = false;
+  int failures = 1;
+  bool arm_jam = false;
+  bool drag = false;
+  bool unidirectional = false;
+  bool no_margins = false;
+  int polygon_sides = 16;
+  int jam_angle_steps = 36;
+  bool json = false;
+  int threads = 0;
+};
+
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json case_json(const FaultReport& r, const FaultCase& c) {
+  const Orientation& w = r.grid.points[c.worst_index];
+  nlohmann::json j;
+  j["label"] = c.label();
+  j["failed"] = c.failed;
+  j["kind"] = to_string(c.kind);
+  j["intact"] = c.intact();
+  if (c.kind == FailureKind::ArmJam) j["jam_angle_deg"] = c.jam_angle_rad * 180.0 / kPi;
+  j["fully_actuated"] = c.fully_actuated;
+  j["rank"] = c.rank;
+  j["orientations"] = c.orientations;
+  j["feasible"] = c.feasible;
+  j["feasible_fraction"] = c.feasible_fraction;
+  j["solver_failures"] = c.solver_failures;
+  j["X1_min"] = num(c.X1_min);
+  j["X2_min"] = num(c.X2_min);
+  j["max_thrust_needed_N"] = num(c.max_thrust_needed_N);
+  j["max_thrust_needed_per_weight"] = num(c.max_thrust_needed_per_weight);
+  j["hover_possible_unlimited"] = std::isfinite(c.max_thrust_needed_per_weight);
+  j["worst_orientation"] = {{"roll_deg", w.roll_deg}, {"pitch_deg", w.pitch_deg}};
+  j["force_margin_N"] = c.has_margins ? num(c.force_margin_N) : nlohmann::json(nullptr);
+  j["torque_margin_Nm"] = c.has_margins ? num(c.torque_margin_Nm) : nlohmann::json(nullptr);
+  return j;
+}
+
+std::string cell(double v, const char* fmt_spec) {
+  return std::isfinite(v) ? fmt::format(fmt::runtime(fmt_spec), v) : std::string(std::isinf(v) ? "inf" : "-");
+}
+
+void run(const Args& a) {
+  const OrientationGrid grid = make_grid(a.grid);
+  const Airframe af = load_airframe(io::resolve_data_file(a.geometry, "geometries", ".yaml"));
+  FaultOptions opt;
+  if (a.objective == "minmax") opt.objective = HoverObjective::MinMax;
+  else if (a.objective != "least-squares")
+    throw InputError("", "--objective", "expected least-squares or minmax, got '" + a.objective + "'");
+  if (a.mass != 0) opt.mass_kg = require_positive(a.mass, "--mass");
+  else if (af.mass_kg) opt.mass_kg = *af.mass_kg;
+  else throw InputError(af.source_file, "--mass", "needed (the file has no mass_kg)");
+  if (a.max_thrust != 0) opt.max_thrust_N = require_positive(a.max_thrust, "--max-thrust");
+  opt.file_limits = a.file_limits;
+  if (!a.file_limits && a.max_thrust == 0) {
+    // Neither given: the file's limits when every arm has one.
+    bool all = true;
+    for (const Arm& arm : af.arms) all = all && std::isfinite(arm.max_thrust_N);
+    opt.file_limits = all;
+  }
+  opt.failures = a.failures;
+  opt.arm_jam = a.arm_jam;
+  opt.drag_torque = a.drag;
+  opt.unidirectional = a.unidirectional;
+  opt.margins = !a.no_margins;
+  opt.polygon_sides = a.polygon_sides;
+  opt.jam_angle_steps = a.jam_angle_steps;
+  opt.threads = a.threads;
+  const FaultReport r = analyze_faults(af, grid, opt);
+  const bool ok = r.survives_single_failures();
+
+  if (a.json) {
+    nlohmann::json j;
+    j["name"] = af.name;
+    j["file"] = af.source_file;
+    j["grid"] = grid.spec;
+    j["mass_kg"] = opt.mass_kg;
+    j["weight_N"] = r.weight_N;
+    j["max_thrust_N"] = opt.max_thrust_N > 0 ? nlohmann::json(opt.max_thrust_N) : nlohmann::json(nullptr);
+    j["file_limits"] = opt.file_limits;
+    j["limited"] = r.limited;
+    j["objective"] = a.objective;
+    j["drag"] = a.drag;
+    j["failures"] = opt.failures;
+    j["arm_jam"] = opt.arm_jam;
+    j["polygon_sides"] = opt.polygon_sides;
+    j["survives_single_failures"] = ok;
+    j["seconds"] = r.seconds;
+    nlohmann::json cases = nlohmann::json::array();
+    for (const FaultCase& c : r.cases) cases.push_back(case_json(r, c));
+    j["cases"] = cases;
+    print_json(j);
+  } else {
+    std::cout << fmt::format("{}: mass {:g} kg (weight {:.3f} N), {}, {} objective, grid {} ({} orientations)\n",
+                             af.name, opt.mass_kg, r.weight_N,
+                             !r.limited ? std::string("no thrust limit")
+                             : opt.max_thrust_N > 0 && !opt.file_limits
+                                 ? fmt::format("max thrust {:g} N per motor", opt.max_thrust_N)
+                                 : std::string("per-arm limits from the file"),
+                             a.objective, grid.spec, grid.points.size());
+    for (const FaultCase& c : r.cases) {
+      const Orientation& w = grid.points[c.worst_index];
+      std::cout << fmt::format(
+          "{}: {}fully actuated, hover feasible at {:.2f}% of orientations, X2 min {}, needs up to {} N per motor "
+          "({} x weight) at roll {:.0f} pitch {:.0f}{}\n",
+          c.label(), c.fully_actuated ? "" : "NOT ", 100 * c.feasible_fraction, cell(c.X2_min, "{:.3f}"),
+          cell(c.max_thrust_needed_N, "{:.2f}"), cell(c.max_thrust_needed_per_weight, "{:.3f}"), w.roll_deg,
+          w.pitch_deg,
+          c.has_margins ? fmt::format(", margins there {} N / {} Nm", cell(c.force_margin_N, "{:.2f}"),
+                                      cell(c.torque_margin_Nm, "{:.3f}"))
+                        : std::string());
+    }
+    std::cout << fmt::format("\n{:<26} {:>5} {:>9} {:>7} {:>7} {:>9} {:>8} {:>14} {:>9} {:>9}\n", "case", "full",
+                             "feasible", "X1 min", "X2 min", "needed N", "x weight", "worst r,p deg", "F marg N",
+                             "M marg Nm");
+    for (const FaultCase& c : r.cases) {
+      const Orientation& w = grid.points[c.worst_index];
+      std::cout << fmt::format("{:<26} {:>5} {:>8.2f}% {:>7} {:>7} {:>9} {:>8} {:>14} {:>9} {:>9}\n", c.label(),
+                               c.fully_actuated ? "yes" : "no", 100 * c.feasible_fraction, cell(c.X1_min, "{:.3f}"),
+                               cell(c.X2_min, "{:.3f}"), cell(c.max_thrust_needed_N, "{:.2f}"),
+                               cell(c.max_thrust_needed_per_weight, "{:.3f}"),
+                               fmt::format("{:.0f},{:.0f}", w.roll_deg, w.pitch_deg),
+                               c.has_margins ? cell(c.force_margin_N, "{:.2f}") : "-",
+                               c.has_margins ? cell(c.torque_margin_Nm, "{:.3f}") : "-");
+    }
+    std::cout << (ok ? "every single failure leaves hover feasible at every orientation\n"
+                     : "some single failure leaves the airframe unable to hover at some orientation\n");
+  }
+  set_exit_status(ok ? kExitOk : kExitAnswerNo);
+}
+
+void setup(CLI::App& parent) {
+  auto args = std::make_shared<Args>();
+  CLI::App* c = parent.add_subcommand("faults", "what the airframe can still do with a motor out or an arm jammed");
+  c->add_option("geometry", args->geometry, "airframe file (or name in geometries/)")->required();
+  c->add_option("--mass", args->mass, "mass, kg (default: the file's mass_kg)");
+  c->add_option("--max-thrust", args->max_thrust, "per-motor thrust limit, N");
+  c->add_flag("--file-limits", args->file_limits,
+              "per-arm limits from the file (default when neither --max-thrust nor this is given and the file has them)");
+  c->add_option("--failures", args->failures, "1: single motor failures; 2: also every double")->capture_default_str();
+  c->add_flag("--arm-jam", args->arm_jam, "also every single arm jammed at its worst angle (push-only)");
+  c->add_option("--objective", args->objective, "least-squares | minmax")->capture_default_str();
+  c->add_option("--grid", args->grid, "paper | paper:STEP_DEG | sphere:N")->capture_default_str();
+  c->add_flag("--drag", args->drag, "include the propeller drag torque (needs motor constants and spins)");
+  c->add_flag("--unidirectional", args->unidirectional, "fixed-tilt propellers push only (thrust >= 0)");
+  c->add_flag("--no-margins", args->no_margins, "skip the control margins (attainable set)");
+  c->add_option("--polygon-sides", args->polygon_sides, "attainable set: vertices per thrust disk (even, 4..64)")
+      ->capture_default_str();
+  c->add_option("--jam-angle-steps", args->jam_angle_steps, "coarse jam-angle sweep steps (then refined)")
+      ->capture_default_str();
+  c->add_flag("--json", args->json, "print the result as JSON on stdout");
+  c->add_option("--threads", args->threads, "worker threads (0 = all cores)");
+  c->callback([args] { run(*args); });
+}
+
+}  // namespace
+MOMAV_COMMAND("", setup);
+}  // namespace momav::cli

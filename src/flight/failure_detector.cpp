@@ -1,0 +1,61 @@
+#include "flight/failure_detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace momav {
+
+bool FailureDetector::update(double now, const hw::ArmArray& u_cmd, const hw::ArmArray& sp,
+                             const hw::HardwareState& tm) {
+  if (!init_) {
+    motor_since_.fill(-1);
+    arm_since_.fill(-1);
+    init_ = true;
+  }
+  bool found = false;
+  const bool check = c_.enabled && now - armed_at_ >= c_.grace_after_arming_s - 1e-9;
+  for (int i = 0; i < hw::kMomavArms; ++i) {
+    const std::size_t k = std::size_t(i);
+    // Motor: the smaller of this and the previous tick's command (telemetry lags).
+    const double u = have_prev_ ? std::min(u_cmd[k], prev_throttle_[k]) : u_cmd[k];
+    const bool motor_bad = check && !failures_.motor_failed(i) && u >= c_.motor_min_throttle &&
+                           tm.motor.rpm[k] < c_.motor_min_rpm_per_throttle * u &&
+                           tm.motor.current_A[k] < c_.motor_min_current_per_throttle_A * u;
+    if (!motor_bad) {
+      motor_since_[k] = -1;
+    } else {
+      if (motor_since_[k] < 0) motor_since_[k] = now;
+      if (now - motor_since_[k] >= c_.motor_hold_s - 1e-9 && count_ < kMaxDetected) {
+        failures_.fail_motor(i);
+        detected_[std::size_t(count_++)] = {FailureKind::MotorOut, i, motor_since_[k], now, 0.0};
+        found = true;
+      }
+    }
+    // Arm: the measured angle away from both this and the previous set-point.
+    const double a = tm.arm_position_rad[k];
+    double err = std::abs(sp[k] - a);
+    if (have_prev_) err = std::min(err, std::abs(prev_setpoint_[k] - a));
+    const double speed =
+        have_prev_ && now > prev_t_ ? std::abs(a - prev_angle_[k]) / (now - prev_t_) : 0.0;
+    const bool arm_bad = check && !failures_.jammed(i) && !failures_.motor_failed(i) && std::isfinite(a) &&
+                         err > c_.arm_max_error_rad && speed < c_.arm_stalled_speed_rad_s;
+    if (!arm_bad) {
+      arm_since_[k] = -1;
+    } else {
+      if (arm_since_[k] < 0) arm_since_[k] = now;
+      if (now - arm_since_[k] >= c_.arm_hold_s - 1e-9 && count_ < kMaxDetected) {
+        failures_.jam_arm(i, a);
+        detected_[std::size_t(count_++)] = {FailureKind::ArmJam, i, arm_since_[k], now, a};
+        found = true;
+      }
+    }
+  }
+  prev_throttle_ = u_cmd;
+  prev_setpoint_ = sp;
+  prev_angle_ = tm.arm_position_rad;
+  prev_t_ = now;
+  have_prev_ = true;
+  return found;
+}
+
+}  // namespace momav
