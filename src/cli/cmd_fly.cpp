@@ -51,6 +51,7 @@ struct Args {
   std::string telemetry;  // udp://HOST:PORT (docs/monitor.md)
   double telemetry_rate_hz = 50;
   std::string remote, remote_config = "configs/remote/taranis.yaml", remote_script, link_loss;
+  std::vector<std::string> inject;  // --inject motor-out:ARM@T_S | arm-jam:ARM@T_S (simulation)
 };
 
 // The live telemetry stream, when --telemetry is given.
@@ -125,7 +126,29 @@ RemoteConfig remote_config(const Args& a) {
   return c;
 }
 
-int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s, const FlightOutcome& outcome) {
+// Detected actuator failures (flight/failure_detector.hpp): at_s is the
+// injection time when the simulation injected that failure, else the onset
+// of the symptom.
+nlohmann::json detected_failures_json(const FailureDetector& det, const std::vector<InjectedFailure>& injected) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int k = 0; k < det.detected_count(); ++k) {
+    const DetectedFailure& f = det.detected(k);
+    double at = f.onset_s;
+    for (const InjectedFailure& i : injected)
+      if (i.applied && i.arm == f.arm && i.kind == f.kind) at = i.at_s;
+    nlohmann::json j = {{"kind", f.kind == FailureKind::MotorOut ? "motor-out" : "arm-jam"},
+                        {"arm", f.arm},
+                        {"at_s", at},
+                        {"detected_at_s", f.detected_at_s},
+                        {"symptom_onset_s", f.onset_s}};
+    if (f.kind == FailureKind::ArmJam) j["jam_angle_rad"] = f.jam_angle_rad;
+    out.push_back(j);
+  }
+  return out;
+}
+
+int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s, const FlightOutcome& outcome,
+           const nlohmann::json* failures = nullptr) {
   std::string path;
   if (!a.no_log) {
     const auto parent = std::filesystem::path(a.log).parent_path();
@@ -136,6 +159,7 @@ int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s, cons
   nlohmann::json j = summary(log, fault, path);
   j["wall_time_s"] = wall_s;
   j.update(outcome_json(outcome));
+  if (failures) j["detected_failures"] = *failures;
   if (a.json) {
     print_json(j);
   } else {
@@ -201,13 +225,15 @@ void run_sim(const Args& a) {
     o.remote = rc.get();
     o.radio = radio.get();
   }
+  for (const std::string& text : a.inject) o.inject.push_back(parse_injected_failure(text, hw::kMomavArms));
   SimFlight f(o, *sp);
   f.log().set_sink(print_line, nullptr);
   const auto telemetry = make_telemetry(a, f.loop());
   const auto w0 = std::chrono::steady_clock::now();
   f.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-  set_exit_status(finish(a, f.log(), f.loop().fault(), wall, f.outcome()));
+  const nlohmann::json failures = detected_failures_json(f.loop().failure_detector(), f.injected());
+  set_exit_status(finish(a, f.log(), f.loop().fault(), wall, f.outcome(), &failures));
 }
 
 // Reads "arm" / "disarm" lines from stdin without blocking.
@@ -264,6 +290,7 @@ void run_hardware(const Args& a) {
   lo.estimator.kind = parse_estimator_kind(a.estimator, "--estimator");
   // With a transmitter the operator ends the flight (Ctrl-C after landing): at most 15 min (a battery).
   const double limit = a.duration > 0 ? a.duration : (a.remote.empty() ? sp->duration_s() + 600.0 : 900.0);
+  lo.failure_detection = hwc.failure_detection;
   log.reserve(std::size_t(limit * a.rate) + 16);
   FlightLoop loop(af, *alloc, pid, link, *pose, *sp, log, lo);
   const auto telemetry = make_telemetry(a, loop);
@@ -298,7 +325,8 @@ void run_hardware(const Args& a) {
     std::this_thread::sleep_until(next);
   }
   loop.shutdown();
-  set_exit_status(finish(a, log, loop.fault(), now_s(), flight_outcome(log, loop, op.get())));
+  const nlohmann::json failures = detected_failures_json(loop.failure_detector(), {});
+  set_exit_status(finish(a, log, loop.fault(), now_s(), flight_outcome(log, loop, op.get()), &failures));
 }
 
 void run(const Args& a) {
@@ -315,6 +343,7 @@ void run(const Args& a) {
   if (a.arm && (!a.remote.empty() || !a.remote_script.empty()))
     throw InputError("", "--arm", "with a transmitter, arming is by its arm switch only");
   if (!a.link_loss.empty()) parse_link_loss_reaction(a.link_loss, "", "--link-loss");
+  if (!a.sim && !a.inject.empty()) throw InputError("", "--inject", "only with --sim");
   if (a.sim)
     run_sim(a);
   else
@@ -355,6 +384,8 @@ void setup(CLI::App& parent) {
   c->add_option("--mocap", a->mocap, "simulation: motion-capture file (e.g. configs/mocap/optitrack.yaml); flags override it");
   c->add_option("--estimator", a->estimator, "velocity estimation: polyfit (order 2, 24 frames) | difference")
       ->capture_default_str();
+  c->add_option("--inject", a->inject,
+                "simulation: inject a failure, motor-out:ARM@T_S or arm-jam:ARM@T_S (repeatable)");
   c->add_flag("--fast", a->fast, "simulation: run faster than real time (same fixed step)");
   c->add_option("--duration", a->duration, "stop after this many seconds (0: the trajectory's length)");
   c->add_option("--log", a->log, "CSV flight log")->capture_default_str();

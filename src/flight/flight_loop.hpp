@@ -14,6 +14,7 @@
 #include "core/airframe.hpp"
 #include "flight/allocator.hpp"
 #include "flight/arming_state.hpp"
+#include "flight/failure_detector.hpp"
 #include "flight/flight_log.hpp"
 #include "flight/pose_controller.hpp"
 #include "flight/pose_source.hpp"
@@ -39,6 +40,9 @@ struct FlightLoopOptions {
   // Integrals only above the arming height + pose_controller.integral_min_height_m
   // (off for simulated flights that start in the air).
   bool gate_integrals_by_height = true;
+  // Actuator failure detection (flight/failure_detector.hpp); a detected
+  // failure is logged and handed to the allocator, which drops it.
+  hw::FailureDetectionConfig failure_detection;
 };
 
 class OperatorLogic;
@@ -73,6 +77,7 @@ class FlightLoop {
   void set_operator(OperatorLogic* op) { op_ = op; }
   double first_armed_time_s() const { return t_first_armed_; }  // -1: never armed
   int wrench_rejections() const { return wrench_rejections_; }
+  const FailureDetector& failure_detector() const { return detector_; }
 
   double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
 
@@ -115,6 +120,7 @@ class FlightLoop {
   double z_armed_ = 0, t_first_armed_ = -1;
   int wrench_rejections_ = 0;
   bool wrench_prev_ = false;
+  FailureDetector detector_;
 };
 
 }  // namespace momav

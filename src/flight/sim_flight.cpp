@@ -88,6 +88,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   FlightLoopOptions lo = o.loop;
   lo.auto_arm = !o.radio;
   lo.gate_integrals_by_height = o.start_on_ground;
+  lo.failure_detection = hw_.failure_detection;
   const double limit = o.max_duration_s > 0 ? o.max_duration_s : flown->duration_s() + 1.0;
   if (o.use_mocap) {
     sim::MocapOptions mo = o.mocap;
@@ -120,6 +121,7 @@ void SimFlight::run(const std::function<void(double)>& on_tick) {
   while (plant_->time_s() < limit) {
     const double t = plant_->time_s();
     if (on_tick) on_tick(t);
+    apply_due_failures(o_.inject, t, *plant_);
     ++ticks_;
     const bool go = loop_->tick(t);
     if (!go || loop_->fault() == Fault::Signal) break;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "flight/fault_injection.hpp"
 #include "flight/flight_loop.hpp"
 #include "flight/sim_mocap_pose_source.hpp"
 #include "flight/flight_outcome.hpp"
@@ -68,6 +69,7 @@ struct SimFlightOptions {
   // Radio operation (operator_logic.hpp): both set, they must outlive the SimFlight.
   const RemoteConfig* remote = nullptr;
   RadioSource* radio = nullptr;
+  std::vector<InjectedFailure> inject;  // failures injected into the plant at their times
 };
 
 class SimFlight {
@@ -91,6 +93,7 @@ class SimFlight {
   OperatorLogic* operator_logic() { return op_.get(); }
   // Arming, take-off, landing, link losses (ground truth from the contact model).
   FlightOutcome outcome() const;
+  const std::vector<InjectedFailure>& injected() const { return o_.inject; }
 
  private:
   SimFlightOptions o_;
