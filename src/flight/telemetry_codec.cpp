@@ -189,6 +189,12 @@ TelemetryDecoded decode_telemetry(const std::uint8_t* data, std::size_t n) {
     d.error = TelemetryError::BadLength;
     return d;
   }
+  // The encoder sends the text up to its NUL: a NUL inside it would decode to
+  // a shorter text than the datagram carries (fuzz_telemetry_datagram finding).
+  if (std::memchr(r.p, 0, event_len) != nullptr) {
+    d.error = TelemetryError::BadField;
+    return d;
+  }
   std::memcpy(f.last_event.data(), r.p, event_len);
   f.last_event[event_len] = 0;
   if (!std::isfinite(f.t_s) || f.arm_count > TelemetryFrame::kArms || f.allocator_status > 2) {

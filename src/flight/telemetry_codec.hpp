@@ -61,7 +61,7 @@ enum class TelemetryError : std::uint8_t {
   Foreign,      // too short for a header, or not the MTLM magic: someone else's datagram
   WrongVersion, // magic right, version unknown to this decoder
   BadLength,    // the datagram's length disagrees with its header (truncated or padded)
-  BadField,     // t_s not finite, arm_count > 6, allocator_status > 2, event text too long
+  BadField,     // t_s not finite, arm_count > 6, allocator_status > 2, event text too long or holding a NUL
 };
 const char* to_string(TelemetryError e);
 

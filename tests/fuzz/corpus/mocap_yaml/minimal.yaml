@@ -1,0 +1,2 @@
+rate_hz: 120
+latency_ms: 5

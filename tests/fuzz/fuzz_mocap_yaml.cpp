@@ -1,0 +1,22 @@
+// The mocap file (sim/mocap_model.hpp, configs/mocap/optitrack.yaml). Accepted
+// options pass validate().
+// fuzz-sources: sim/mocap_model.cpp
+#include "fuzz_support.hpp"
+#include "sim/mocap_model.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  bool parsed = false;
+  momav::sim::MocapOptions o;
+  momav::fuzz::expect_value_or_input_error([&] {
+    o = momav::sim::parse_mocap_yaml(momav::fuzz::text(data, size), "fuzz.yaml");
+    parsed = true;
+  });
+  if (!parsed) return 0;
+  // Accepted options pass the model's own validation.
+  try {
+    momav::sim::validate(o, "fuzz.yaml");
+  } catch (...) {
+    momav::fuzz::finding("parse_mocap_yaml accepted options that validate() rejects");
+  }
+  return 0;
+}
