@@ -30,10 +30,8 @@ PoseControllerGains gains_from(const YAML::Node& root, const std::string& path) 
     if (pc[part] && !pc[part].IsNull() && !pc[part].IsMap())
       throw InputError(path, std::string("pose_controller.") + part, "expected a map of P, I, D and the integral limit");
   // An absent or empty orientation/position part keeps its defaults.
-  auto read = [&](const char* part, const char* key, const std::string& field, double& into) {
-    const YAML::Node p = pc[part];
-    if (!p || p.IsNull()) return;
-    const YAML::Node n = p[key];
+  // One number: absent keeps the default; otherwise finite and >= 0.
+  auto read_number = [&](const YAML::Node& n, const std::string& field, double& into) {
     if (!n) return;
     try {
       into = n.as<double>();
@@ -41,6 +39,11 @@ PoseControllerGains gains_from(const YAML::Node& root, const std::string& path) 
       throw InputError(path, field, "not a number");
     }
     if (!std::isfinite(into) || into < 0) throw InputError(path, field, "must be a finite number >= 0");
+  };
+  auto read = [&](const char* part, const char* key, const std::string& field, double& into) {
+    const YAML::Node p = pc[part];
+    if (!p || p.IsNull()) return;
+    read_number(p[key], field, into);
   };
   read("orientation", "P", "pose_controller.orientation.P", g.orientation.P);
   read("orientation", "I", "pose_controller.orientation.I", g.orientation.I);
@@ -51,17 +54,8 @@ PoseControllerGains gains_from(const YAML::Node& root, const std::string& path) 
   read("position", "I", "pose_controller.position.I", g.position.I);
   read("position", "D", "pose_controller.position.D", g.position.D);
   read("position", "integral_limit_N", "pose_controller.position.integral_limit_N", g.position.integral_limit);
-  // Top-level scalars of pose_controller: (issue 11).
-  auto read_top = [&](const char* key, const std::string& field, double& into) {
-    const YAML::Node n = pc[key];
-    if (!n) return;
-    try {
-      into = n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(path, field, "not a number");
-    }
-    if (!std::isfinite(into) || into < 0) throw InputError(path, field, "must be a finite number >= 0");
-  };
+  // Top-level scalars of pose_controller (issue 11).
+  auto read_top = [&](const char* key, const std::string& field, double& into) { read_number(pc[key], field, into); };
   read_top("integral_saturation_s", "pose_controller.integral_saturation_s", g.integral_saturation_s);
   read_top("integral_min_height_m", "pose_controller.integral_min_height_m", g.integral_min_height_m);
   read_top("max_force_N", "pose_controller.max_force_N", g.max_force_N);
