@@ -188,7 +188,7 @@ void run_sim(const Args& a) {
   const auto sp = make_setpoints(a);
   SimFlightOptions o;
   o.airframe = a.airframe;
-  o.hardware = a.hardware;
+  o.hardware = io::resolve_data_file(a.hardware, "configs/hardware", ".yaml");
   o.allocator = parse_allocator_kind(a.allocator, "--allocator");
   o.loop.rate_hz = a.rate;
   o.loop.min_battery_V = a.min_battery;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "flight/arming_state.hpp"
+#include "flight/telemetry_codec.hpp"
 #include "io/atomic_file.hpp"
 
 namespace momav {
@@ -101,7 +102,7 @@ void FlightLog::write_csv(const std::string& path) const {
   o << ",voltage_V";
   for (int i = 0; i < 6; ++i) o << ",current_A_" << i;
   for (int i = 0; i < 6; ++i) o << ",rpm_" << i;
-  o << ",position_error_mm,orientation_error_deg,max_axis_vertical,allocator_status,iterations,compute_us\n";
+  o << ",position_error_mm,orientation_error_deg,max_axis_vertical,allocator_status,iterations,compute_us,radio_link\n";
   std::string line;
   for (const auto& r : rows_) {
     line.clear();
@@ -125,6 +126,8 @@ void FlightLog::write_csv(const std::string& path) const {
     add(r.allocator_status);
     add(r.iterations);
     add(r.compute_us);
+    line += ',';
+    line += to_string(TelemetryRadioLink(r.radio_link));
     line += '\n';
     o << line;
   }

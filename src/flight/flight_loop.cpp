@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "flight/operator_logic.hpp"
+#include "flight/radio_link_state.hpp"
 #include "io/interrupt.hpp"
 
 namespace momav {
@@ -246,13 +248,14 @@ bool FlightLoop::tick(double now) {
       vert = std::max(vert, float(std::abs((q * af_.arms[i].rotation_axis).z())));
   }
   row.max_axis_vertical = vert;
+  row.radio_link = op_ ? std::uint8_t(radio_link_state(op_->input(), now)) : std::uint8_t(0);
   row.voltage_V = float(hw_.motor.voltage_V);
   row.position_error_mm = float(1e3 * (sp.position_m - p).norm());
   row.orientation_error_deg = float(rotation_vector(sp.orientation * q.conjugate()).norm() * 180.0 / M_PI);
   row.compute_us =
       float(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall0).count());
   if (observer_) {
-    observer_->on_tick(FlightTick{row, arming_.fault(), log_});
+    observer_->on_tick(FlightTick{row, arming_.fault(), log_, row.radio_link});
     // The logged compute time includes the observer (telemetry), so bench fly measures its cost.
     row.compute_us =
         float(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall0).count());

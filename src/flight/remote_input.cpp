@@ -7,6 +7,7 @@ namespace momav {
 void RemoteInput::on_frame(double now, const RadioFrame& f) {
   ++frames_;
   failsafe_ = f.failsafe;
+  last_lost_ = !f.failsafe && f.frame_lost;
   if (f.failsafe) return;
   if (f.frame_lost) {
     ++lost_;

@@ -27,6 +27,8 @@ class RemoteInput {
     return have_ && !failsafe_ && now_s - last_valid_t_ <= c_.link_timeout_s + 1e-9;
   }
   bool receiver_failsafe() const { return failsafe_; }
+  // The latest frame was marked "frame lost" by the receiver (values held).
+  bool last_frame_lost() const { return last_lost_; }
   bool has_values() const { return have_; }
   double channel(int ch) const { return filtered_[ch]; }
   double function(int f) const { return filtered_[c_.channel[f]]; }
@@ -38,7 +40,7 @@ class RemoteInput {
  private:
   const RemoteConfig& c_;
   std::array<double, 16> filtered_{};
-  bool have_ = false, failsafe_ = false;
+  bool have_ = false, failsafe_ = false, last_lost_ = false;
   double last_valid_t_ = -1e9;
   long frames_ = 0, lost_ = 0;
 };

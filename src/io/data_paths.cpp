@@ -16,7 +16,12 @@ std::string resolve_data_file(const std::string& arg, const std::string& subdir,
   namespace fs = std::filesystem;
   // A path (has a '/' or the extension) is used as given; the loader reports it if missing.
   if (arg.find('/') != std::string::npos || fs::path(arg).extension() == ext) {
-    if (fs::exists(arg) || arg.find('/') != std::string::npos) return arg;
+    if (fs::exists(arg)) return arg;
+    // A relative path of the project's own (a default such as configs/remote/taranis.yaml)
+    // also works from outside the source tree.
+    if (fs::path(arg).is_relative() && fs::exists(fs::path(source_dir()) / arg))
+      return (fs::path(source_dir()) / arg).string();
+    if (arg.find('/') != std::string::npos) return arg;
   }
   const std::string file = (fs::path(arg).extension() == ext) ? arg : arg + ext;
   for (const std::string& base : {std::string("."), source_dir()}) {

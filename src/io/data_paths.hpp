@@ -2,7 +2,9 @@
 // Locating the project's data files (geometries/, configs/): an argument with
 // a '/' or the extension is a path, used as given; a bare name such as
 // "oct_rot" is looked up as <subdir>/<name><ext> under the current directory,
-// then under the source tree the binary was built from.
+// then under the source tree the binary was built from. A relative path that
+// does not exist under the current directory is also tried under the source
+// tree (so the defaults, e.g. configs/hardware/momav.yaml, work from anywhere).
 #include <string>
 
 namespace momav::io {

@@ -57,6 +57,8 @@ std::vector<TelemetryFrame> read_flight_log_csv(const std::string& path) {
              c_ang = need_n("arm_angle_rad_", 6), c_cur = need_n("current_A_", 6), c_rpm = need_n("rpm_", 6);
   const int c_v = need("voltage_V"), c_pe = need("position_error_mm"), c_oe = need("orientation_error_deg");
   const int c_as = need("allocator_status"), c_it = need("iterations"), c_us = need("compute_us");
+  // Optional: logs written before the radio_link column was added show "not_used".
+  const int c_rl = col.count("radio_link") ? col["radio_link"] : -1;
 
   std::vector<TelemetryFrame> frames;
   int line_no = 1;
@@ -117,6 +119,18 @@ std::vector<TelemetryFrame> read_flight_log_csv(const std::string& path) {
     f.allocator_status = std::uint8_t(as);
     f.iterations = std::uint8_t(std::clamp(it, 0.0, 255.0));
     f.compute_us = float(num(c_us));
+    if (c_rl >= 0) {
+      const std::string& rl = cells[std::size_t(c_rl)];
+      bool known = false;
+      for (std::uint8_t k = 0; k <= std::uint8_t(TelemetryRadioLink::TimedOut); ++k)
+        if (rl == to_string(TelemetryRadioLink(k))) {
+          f.radio_link = k;
+          known = true;
+        }
+      if (!known)
+        throw InputError(path, where + ", column radio_link",
+                         "expected not_used, ok, frame_lost, failsafe or timed_out, got '" + rl + "'");
+    }
     f.sequence = std::uint32_t(frames.size() + 1);
     if (frames.empty() || f.arm_state != prev_state) {
       if (!frames.empty() || f.arm_state != 0) {

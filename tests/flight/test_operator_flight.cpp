@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "flight/remote_script.hpp"
+#include "flight/telemetry_codec.hpp"
 #include "flight/sim_flight.hpp"
 #include "hardware/momav_codec.hpp"
 #include "test_support.hpp"
@@ -232,4 +233,41 @@ TEST(OperatorFlight, LinkLossCutSendsThrottleZeroWithinOnePeriodOfTheTimeout) {
   ASSERT_GE(first_zero, 0);
   EXPECT_LE(first_zero, deadline + 1.0 / 250 + 1e-9);
   EXPECT_GE(first_zero, deadline - 1e-9);
+}
+
+// The flight log (and through it the telemetry, flight/telemetry_sender.cpp)
+// carries the radio link state: ok while the script's frames arrive, timed_out
+// from one link time-out after the last frame; a flight without a
+// transmitter reports not_used throughout.
+TEST(OperatorFlight, LogReportsTheRadioLinkStateTickByTick) {
+  Sticks lost = armed_up();
+  lost.link = false;
+  Flight fl({row(0, Sticks{}), row(1, armed_low()), row(2, armed_up(0.5)), row(3, armed_up()), row(8, lost),
+             row(20, lost)});
+  fl.run();
+  const double last_frame = fl.f->operator_logic()->input().last_valid_s();
+  const double deadline = last_frame + fl.rc.link_timeout_s;
+  int ok = 0, timed_out = 0;
+  for (const FlightLogRow& r : fl.f->log().rows()) {
+    if (r.t_s > 0.05 && r.t_s <= deadline - 1e-6) {
+      EXPECT_EQ(r.radio_link, std::uint8_t(TelemetryRadioLink::Ok)) << r.t_s;
+      ++ok;
+    }
+    if (r.t_s > deadline + 1e-6) {
+      EXPECT_EQ(r.radio_link, std::uint8_t(TelemetryRadioLink::TimedOut)) << r.t_s;
+      ++timed_out;
+    }
+  }
+  EXPECT_GT(ok, 1500);        // 0.05..8.1 s at 250 Hz
+  EXPECT_GT(timed_out, 100);  // the landing after the loss
+
+  SimFlightOptions o;
+  o.airframe = test::geometry("momav");
+  o.hardware = test::repo_dir() + "/configs/hardware/momav.yaml";
+  o.max_duration_s = 1.0;
+  TrajectorySetpoints hold{SetpointTrajectory(TrajectoryKind::Hold)};
+  SimFlight plain(o, hold);
+  plain.run();
+  ASSERT_FALSE(plain.log().rows().empty());
+  for (const FlightLogRow& r : plain.log().rows()) ASSERT_EQ(r.radio_link, 0) << r.t_s;
 }

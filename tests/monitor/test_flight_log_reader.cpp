@@ -69,6 +69,7 @@ TEST(FlightLogReader, ReadsBackTheRowsOfAFlightLog) {
     }
     expect_close(f.voltage_V, r.voltage_V);
     EXPECT_EQ(f.iterations, r.iterations);
+    EXPECT_EQ(f.radio_link, r.radio_link);
   }
   // Events from the state column: armed at the start, disarmed when the sweep was cut by the time limit or done.
   EXPECT_GE(frames.back().event_count, 1);
@@ -105,6 +106,17 @@ TEST(FlightLogReader, RejectsBrokenFilesNamingThePlace) {
   bad.replace(bad.find(',') + 1, 8, "flying,X");
   EXPECT_NE(message(header + "\n" + bad + "\n").find("line 2"), std::string::npos);
   EXPECT_THROW(read_flight_log_csv(temp_path("does-not-exist.csv")), InputError);
+  // The last column is the radio link state, by name.
+  ASSERT_EQ(header.substr(header.rfind(',') + 1), "radio_link");
+  const std::string no_rl = row.substr(0, row.rfind(','));
+  EXPECT_NE(message(header + "\n" + no_rl + ",lost\n").find("column radio_link"), std::string::npos);
+  EXPECT_EQ(message(header + "\n" + no_rl + ",frame_lost\n"), "accepted");
+  // A log of the older format (no radio_link column) still replays, as not_used.
+  const std::string p = write(header.substr(0, header.rfind(',')) + "\n" + no_rl + "\n");
+  const auto old = read_flight_log_csv(p);
+  std::filesystem::remove(p);
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].radio_link, 0);
 }
 
 TEST(ReplayPlayer, PlaysAtSpeedPausesSeeksAndStopsAtTheEnd) {
