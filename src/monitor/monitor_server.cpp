@@ -63,6 +63,9 @@ MonitorServer::MonitorServer(const MonitorServerOptions& o, MonitorState& state,
   // times out); with the default 8 workers a page and a script could wait seconds.
   srv_->new_task_queue = [] { return new httplib::ThreadPool(24); };
   srv_->set_keep_alive_timeout(2);
+  // A response leaves as headers then body; with Nagle's algorithm the body waits for the
+  // client's delayed ACK of the headers (up to 40 ms on Linux loopback) on every poll.
+  srv_->set_tcp_nodelay(true);
   // Debian's cpp-httplib is built with brotli and compresses whenever the client accepts it, at
   // brotli's slowest quality: 5.6 s for three.min.js on this machine. On localhost plain is faster.
   srv_->set_pre_routing_handler([](const httplib::Request& req, httplib::Response&) {

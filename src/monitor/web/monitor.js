@@ -138,7 +138,9 @@ async function poll() {
     st.liveTimes.push(performance.now());
     if (st.ages.length > 1000) { st.ages.shift(); st.liveTimes.shift(); }
   }
-  setTimeout(poll, POLL_MS);
+  // Polls start every POLL_MS (not POLL_MS after the last one ended), so a slow fetch or
+  // redraw does not lower the update rate below 1000 / POLL_MS unless it takes longer itself.
+  setTimeout(poll, Math.max(0, POLL_MS - (performance.now() - pollStart)));
 }
 
 function animate() {
