@@ -63,10 +63,13 @@ class Plot {
     ctx.font = '10px "DejaVu Sans", sans-serif';
     ctx.textAlign = 'right';
     ctx.textBaseline = 'middle';
-    for (let k = 0; k <= 4; ++k) {
-      const v = lo + (hi - lo) * k / 4, y = Y(v);
+    // Round tick values (1, 2, 2.5 or 5 times a power of ten), four to six of them.
+    const step = niceStep((hi - lo) / 6);
+    const digits = Math.max(0, -Math.floor(Math.log10(step) + 1e-9) + (step / Math.pow(10, Math.floor(Math.log10(step) + 1e-9)) === 2.5 ? 1 : 0));
+    for (let k = Math.ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; ++k) {
+      const v = k * step, y = Y(v);
       ctx.beginPath(); ctx.moveTo(L, y); ctx.lineTo(w - R, y); ctx.stroke();
-      ctx.fillText(fmtTick(v, hi - lo), L - 3, y);
+      ctx.fillText((k === 0 ? 0 : v).toFixed(digits), L - 3, y);
     }
     ctx.textAlign = 'center';
     ctx.textBaseline = 'top';
@@ -110,11 +113,9 @@ class Plot {
   }
 }
 
-function fmtTick(v, span) {
-  const a = Math.abs(v);
-  if (span >= 50) return v.toFixed(0);
-  if (span >= 5) return v.toFixed(1);
-  if (span >= 0.5) return v.toFixed(2);
-  if (a >= 1) return v.toFixed(3);
-  return v.toPrecision(2);
+function niceStep(raw) {
+  if (!(raw > 0) || !isFinite(raw)) return 1;
+  const p = Math.pow(10, Math.floor(Math.log10(raw)));
+  for (const m of [1, 2, 2.5, 5]) if (m * p >= raw * 0.999) return m * p;
+  return 10 * p;
 }
