@@ -1,5 +1,7 @@
 #include "binding_support.hpp"
 
+#include "core/hover_option_names.hpp"
+
 #include <cmath>
 #include <algorithm>
 #include <cstring>
@@ -57,21 +59,12 @@ Eigen::Vector3d vec3(const py::handle& obj, const char* name, bool unit) {
   return v;
 }
 
-HoverObjective parse_objective(const std::string& s) {
-  if (s == "least-squares") return HoverObjective::LeastSquares;
-  if (s == "minmax") return HoverObjective::MinMax;
-  throw InputError("", "objective", fmt::format("expected 'least-squares' or 'minmax', got '{}'", s));
-}
-
+// The CLI's parsers (core/hover_option_names.hpp), errors naming the keyword argument.
+HoverObjective parse_objective(const std::string& s) { return parse_hover_objective(s, "objective"); }
 HoverSolver parse_solver(const std::string& s, bool closed_form_allowed) {
-  if (s == "auto") return HoverSolver::Auto;
-  if (s == "ipopt") return HoverSolver::Ipopt;
-  if (closed_form_allowed && s == "closed-form") return HoverSolver::ClosedForm;
-  throw InputError("", "solver",
-                   fmt::format("expected 'auto'{} or 'ipopt', got '{}'", closed_form_allowed ? ", 'closed-form'" : "", s));
+  return parse_hover_solver(s, "solver", closed_form_allowed);
 }
-
-std::string objective_name(HoverObjective o) { return o == HoverObjective::MinMax ? "minmax" : "least-squares"; }
+std::string objective_name(HoverObjective o) { return hover_objective_name(o); }
 
 py::array_t<double> new_array(std::initializer_list<py::ssize_t> shape) {
   return py::array_t<double>(std::vector<py::ssize_t>(shape));

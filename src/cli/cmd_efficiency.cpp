@@ -11,6 +11,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
 #include "core/airframe.hpp"
+#include "core/hover_option_names.hpp"
 #include "io/atomic_file.hpp"
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
@@ -36,20 +37,11 @@ struct Args {
   int threads = 0;
 };
 
-HoverSolver parse_solver(const std::string& s) {
-  if (s == "auto") return HoverSolver::Auto;
-  if (s == "closed-form") return HoverSolver::ClosedForm;
-  if (s == "ipopt") return HoverSolver::Ipopt;
-  throw InputError("", "--solver", "expected auto, closed-form or ipopt, got '" + s + "'");
-}
-
 void run(const Args& a) {
   const OrientationGrid grid = make_grid(a.grid);
   EfficiencyOptions opt;
-  opt.solver = parse_solver(a.solver);
-  if (a.objective == "minmax") opt.objective = HoverObjective::MinMax;
-  else if (a.objective != "least-squares")
-    throw InputError("", "--objective", "expected least-squares or minmax, got '" + a.objective + "'");
+  opt.solver = parse_hover_solver(a.solver, "--solver", true);
+  opt.objective = parse_hover_objective(a.objective, "--objective");
   opt.unidirectional = a.unidirectional;
   if (a.max_thrust != 0) opt.max_thrust_N = require_positive(a.max_thrust, "--max-thrust");
   if (a.mass != 0) opt.mass_kg = require_positive(a.mass, "--mass");

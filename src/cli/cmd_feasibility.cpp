@@ -8,9 +8,11 @@
 
 #include "analysis/efficiency_report.hpp"
 #include "analysis/feasibility.hpp"
+#include "analysis/feasibility_report.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
 #include "core/airframe.hpp"
+#include "core/hover_option_names.hpp"
 #include "io/atomic_file.hpp"
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
@@ -35,20 +37,11 @@ struct Args {
   int threads = 0;
 };
 
-nlohmann::json at(const OrientationGrid& g, std::size_t k) {
-  return {{"roll_deg", g.points[k].roll_deg}, {"pitch_deg", g.points[k].pitch_deg}};
-}
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 void run(const Args& a) {
   const OrientationGrid grid = make_grid(a.grid);
   FeasibilityOptions opt;
-  if (a.solver == "auto") opt.solver = HoverSolver::Auto;
-  else if (a.solver == "ipopt") opt.solver = HoverSolver::Ipopt;
-  else throw InputError("", "--solver", "expected auto or ipopt, got '" + a.solver + "'");
-  if (a.objective == "least-squares") opt.objective = HoverObjective::LeastSquares;
-  else if (a.objective == "minmax") opt.objective = HoverObjective::MinMax;
-  else throw InputError("", "--objective", "expected least-squares or minmax, got '" + a.objective + "'");
+  opt.solver = parse_hover_solver(a.solver, "--solver", false);
+  opt.objective = parse_hover_objective(a.objective, "--objective");
   opt.unidirectional = a.unidirectional;
   opt.margins = !a.no_margins;
   opt.polygon_sides = a.polygon_sides;
@@ -74,43 +67,9 @@ void run(const Args& a) {
     path = (std::filesystem::path(a.out) / (name + ".csv")).string();
     write_feasibility_csv(map, path);
   }
-  nlohmann::json infeasible = nlohmann::json::array(), failed = nlohmann::json::array();
-  for (std::size_t k = 0; k < map.points.size(); ++k) {
-    if (map.points[k].status == HoverStatus::Infeasible) infeasible.push_back(at(grid, k));
-    if (map.points[k].status == HoverStatus::SolverFailed) {
-      nlohmann::json j = at(grid, k);
-      j["message"] = map.points[k].message;
-      failed.push_back(j);
-    }
-  }
+  const nlohmann::json summary = feasibility_summary_json(af, grid, opt, map, s);
   if (a.json) {
-    nlohmann::json j;
-    j["name"] = af.name;
-    j["file"] = af.source_file;
-    j["grid"] = grid.spec;
-    j["mass_kg"] = opt.mass_kg;
-    j["weight_N"] = map.weight_N;
-    j["max_thrust_N"] = opt.max_thrust_N;
-    j["unidirectional"] = opt.unidirectional;
-    j["objective"] = a.objective;
-    j["orientations"] = s.orientations;
-    j["feasible"] = s.feasible;
-    j["feasible_fraction"] = s.feasible_fraction;
-    j["min_force_margin_N"] = opt.margins ? num(s.min_force_margin_N) : nlohmann::json(nullptr);
-    j["min_torque_margin_Nm"] = opt.margins ? num(s.min_torque_margin_Nm) : nlohmann::json(nullptr);
-    if (opt.margins && s.feasible) {
-      j["min_force_margin_at"] = at(grid, s.argmin_force);
-      j["min_torque_margin_at"] = at(grid, s.argmin_torque);
-      j["force_margin_error_bound_N"] = s.force_margin_error_N;
-      j["torque_margin_error_bound_Nm"] = s.torque_margin_error_Nm;
-      j["attainable_set"] = {{"generators", map.hull_generators}, {"facets", map.hull_facets},
-                             {"exact", map.hull_exact}, {"polygon_sides", opt.polygon_sides}, {"method", opt.cgal_hull ? "cgal" : "enumerate"},
-                             {"shrink", map.hull_shrink}};
-    }
-    j["X2_min"] = s.feasible ? nlohmann::json(s.X2.min) : nlohmann::json(nullptr);
-    j["infeasible"] = infeasible;
-    j["failed"] = failed;
-    j["ipopt_solves"] = map.ipopt_solves;
+    nlohmann::json j = summary;
     if (!path.empty()) j["csv"] = path;
     print_json(j);
   } else {
@@ -135,7 +94,7 @@ void run(const Args& a) {
     if (s.feasible) std::cout << fmt::format("X2 min {:.4f}, X1 min {:.4f}\n", s.X2.min, s.X1.min);
     if (!path.empty()) std::cout << "map written to " << path << "\n";
   }
-  for (const auto& f : failed)
+  for (const auto& f : summary["failed"])
     std::cerr << fmt::format("warning: solver failure at roll {} pitch {}: {}\n", f["roll_deg"].get<double>(),
                              f["pitch_deg"].get<double>(), f["message"].get<std::string>());
   set_exit_status(s.all_feasible() ? kExitOk : kExitAnswerNo);

@@ -8,6 +8,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
 #include "core/airframe.hpp"
+#include "core/hover_option_names.hpp"
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
 
@@ -30,12 +31,8 @@ void run(const Args& a) {
   if (a.metric == "X1" || a.metric == "x1") opt.metric = WorstMetric::X1;
   else if (a.metric == "X2" || a.metric == "x2") opt.metric = WorstMetric::X2;
   else throw InputError("", "--metric", "expected X1 or X2, got '" + a.metric + "'");
-  if (a.objective == "least-squares") opt.objective = HoverObjective::LeastSquares;
-  else if (a.objective == "minmax") opt.objective = HoverObjective::MinMax;
-  else throw InputError("", "--objective", "expected least-squares or minmax, got '" + a.objective + "'");
-  if (a.solver == "auto") opt.solver = HoverSolver::Auto;
-  else if (a.solver == "ipopt") opt.solver = HoverSolver::Ipopt;
-  else throw InputError("", "--solver", "expected auto or ipopt, got '" + a.solver + "'");
+  opt.objective = parse_hover_objective(a.objective, "--objective");
+  opt.solver = parse_hover_solver(a.solver, "--solver", false);
   if (a.direct_evaluations < 10 || a.direct_evaluations > 10000000)
     throw InputError("", "--direct-evaluations", "must be from 10 to 1e7");
   opt.seed_grid = a.seed_grid;
