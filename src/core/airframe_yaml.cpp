@@ -10,6 +10,7 @@
 
 #include "core/airframe.hpp"
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav {
 namespace {
@@ -179,13 +180,9 @@ Airframe parse_airframe(const std::string& text, const std::string& origin) {
 }
 
 Airframe load_airframe(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(path, "", "is a directory, not an airframe file");
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open airframe file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = io::read_text_file(path, "airframe file");
   try {
-    return parse_airframe(ss.str(), path);
+    return parse_airframe(text, path);
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", std::string("malformed YAML: ") + e.what());
   }

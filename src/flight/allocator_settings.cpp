@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav {
 
@@ -106,11 +107,8 @@ AllocatorSettings parse_allocator_settings(const std::string& yaml_text, const s
 }
 
 AllocatorSettings load_allocator_settings(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_allocator_settings(ss.str(), path);
+  const std::string text = io::read_text_file(path, "airframe file");
+  return parse_allocator_settings(text, path);
 }
 
 }  // namespace momav

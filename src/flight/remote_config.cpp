@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav {
 
@@ -212,12 +213,8 @@ RemoteConfig parse_remote_config(const std::string& yaml, const std::string& fil
 }
 
 RemoteConfig load_remote_config(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(path, "", "is a directory, not a remote file");
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open remote file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_remote_config(ss.str(), path);
+  const std::string text = io::read_text_file(path, "remote file");
+  return parse_remote_config(text, path);
 }
 
 }  // namespace momav

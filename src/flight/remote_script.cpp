@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav {
 namespace {
@@ -86,12 +87,8 @@ RemoteScript parse_remote_script(const std::string& text, const std::string& fil
 }
 
 RemoteScript load_remote_script(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(path, "", "is a directory, not a remote script");
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open remote script");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_remote_script(ss.str(), path);
+  const std::string text = io::read_text_file(path, "remote script");
+  return parse_remote_script(text, path);
 }
 
 void ScriptedRadio::poll(double now, RemoteInput& in) {

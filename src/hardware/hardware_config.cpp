@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav::hw {
 namespace {
@@ -135,11 +136,8 @@ HardwareConfig parse_hardware_config(const std::string& text, const std::string&
 }
 
 HardwareConfig load_hardware_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open hardware file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_hardware_config(ss.str(), path);
+  const std::string text = io::read_text_file(path, "hardware file");
+  return parse_hardware_config(text, path);
 }
 
 }  // namespace momav::hw

@@ -9,15 +9,13 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav::sim {
 
 ArmLog load_arm_log(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open arm actuator log");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_arm_log(ss.str(), path);
+  const std::string text = io::read_text_file(path, "arm actuator log");
+  return parse_arm_log(text, path);
 }
 
 ArmLog parse_arm_log(const std::string& text, const std::string& path) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav::sim {
 
@@ -62,11 +63,8 @@ std::optional<GroundContactParams> parse_ground_contact(const std::string& text,
 }
 
 std::optional<GroundContactParams> load_ground_contact(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open airframe file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_ground_contact(ss.str(), path);
+  const std::string text = io::read_text_file(path, "airframe file");
+  return parse_ground_contact(text, path);
 }
 
 GroundContact::GroundContact(const GroundContactParams& p, double m, double g) : p_(p) {

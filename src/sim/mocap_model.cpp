@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav::sim {
 
@@ -103,11 +104,8 @@ MocapOptions parse_mocap_yaml(const std::string& text, const std::string& src, c
 }
 
 MocapOptions load_mocap_file(const std::string& path, const MocapOptions& defaults) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot read the mocap file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_mocap_yaml(ss.str(), path, defaults);
+  const std::string text = io::read_text_file(path, "mocap file");
+  return parse_mocap_yaml(text, path, defaults);
 }
 
 MocapModel::MocapModel(const MocapOptions& o) : o_(o), rng_(o.seed) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav::sizing {
 
@@ -69,11 +70,8 @@ Battery parse_battery(const std::string& text, const std::string& origin) {
 }
 
 Battery load_battery(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError(path, "", "cannot open battery file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_battery(ss.str(), path);
+  const std::string text = io::read_text_file(path, "battery file");
+  return parse_battery(text, path);
 }
 
 }  // namespace momav::sizing

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "sizing/motor_model.hpp"
+#include "io/text_file.hpp"
 
 namespace momav::sizing {
 namespace {
@@ -108,11 +109,8 @@ MotorModel parse_motor_model(const std::string& text, const std::string& origin)
 }
 
 MotorModel load_motor_model(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError(path, "", "cannot open motor file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_motor_model(ss.str(), path);
+  const std::string text = io::read_text_file(path, "motor file");
+  return parse_motor_model(text, path);
 }
 
 std::string motor_model_yaml(const MotorModel& m) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav::sizing {
 namespace {
@@ -94,11 +95,8 @@ ThrustStandLog parse_thrust_stand_log(const std::string& text, const std::string
 }
 
 ThrustStandLog read_thrust_stand_log(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, "", "cannot open thrust-stand log");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_thrust_stand_log(ss.str(), path);
+  const std::string text = io::read_text_file(path, "thrust-stand log");
+  return parse_thrust_stand_log(text, path);
 }
 
 }  // namespace momav::sizing
