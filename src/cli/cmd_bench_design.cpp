@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
+#include <thread>
 #include <unistd.h>
 
 #include "analysis/worst_case_fast.hpp"
@@ -61,8 +62,31 @@ std::pair<double, std::string> run_timed(const std::string& cmd) {
   return {seconds_since(t0), out};
 }
 
+double load_1min() {
+  double l = -1;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &l) != 1) l = -1;
+    std::fclose(f);
+  }
+  return l;
+}
+
+double sum_of(const nlohmann::json& a) {
+  double s = 0;
+  for (const auto& x : a) s += x.get<double>();
+  return s;
+}
+double max_of(const nlohmann::json& a) {
+  double m = 0;
+  for (const auto& x : a) m = std::max(m, x.get<double>());
+  return m;
+}
+
 void run(const Args& a) {
   nlohmann::json j;
+  // Other processes share the cores: the load average before and after tells
+  // whether the wall times are the machine's or a share of it.
+  j["machine"] = {{"cores", std::thread::hardware_concurrency()}, {"load_1min_before", load_1min()}};
   // 1. Inner loop on oct_rot (6 rotating arms).
   const Airframe oct = load_airframe(io::resolve_data_file("oct_rot", "geometries", ".yaml"));
   FastWorstCaseOptions ls, ls1, mm;
@@ -87,11 +111,18 @@ void run(const Args& a) {
       o.progress = false;
       const design::DesignResult r = design::run_design(o, ranks);
       const char* name = obj == HoverObjective::MinMax ? "minmax" : "least_squares";
-      j["search"][name] = {{"candidates", r.evaluations}, {"wall_s", r.wall_s}, {"threads", r.threads},
-                           {"best_X2", r.best.value}};
+      double cpu = 0;
+      for (double c : r.rank_cpu_s) cpu += c;
+      j["search"][name] = {{"candidates", r.evaluations}, {"wall_s", r.wall_s},   {"threads", r.threads},
+                           {"best_X2", r.best.value},     {"cpu_s", cpu},         {"sample_s", r.sample_s},
+                           {"local_s", r.local_s},        {"verify_s", r.verify_s}, {"verified", r.verified}};
       if (!a.json)
-        std::cout << fmt::format("6-arm rotating search, {}: {} candidates in {:.2f} s on {} thread(s), best X2 {:.6f}\n",
-                                 name, r.evaluations, r.wall_s, r.threads, r.best.value);
+        std::cout << fmt::format("6-arm rotating search, {}: {} candidates in {:.2f} s on {} thread(s) ({:.1f} s CPU; "
+                                 "phases {:.1f} / {:.1f} / {:.1f} s), best X2 {:.9f}\n",
+                                 name, r.evaluations, r.wall_s, r.threads, cpu, r.sample_s, r.local_s, r.verify_s,
+                                 r.best.value);
+      if (obj == HoverObjective::MinMax && r.evaluations >= 10000)
+        j["targets"]["search_10k_minmax_le_300s"] = r.wall_s <= 300.0;
     }
   }
   // 3. MPI speed-up: the same min-max search on 1 and np ranks, one thread each.
@@ -108,21 +139,47 @@ void run(const Args& a) {
                            np, root, self_exe(), a.mpi_candidates, tmp);
       };
       const auto [w1, o1] = run_timed(cmd(1));
-      const auto [w2, o2] = run_timed(cmd(a.np));
+      const auto [w2_s, o2] = run_timed(cmd(a.np));
       const auto j1 = nlohmann::json::parse(o1), j2 = nlohmann::json::parse(o2);
       const double s1 = j1["wall_s"].get<double>(), s2 = j2["wall_s"].get<double>();
       std::filesystem::remove_all(tmp);
-      const bool same = j1["best"]["value"] == j2["best"]["value"];
-      j["mpi"] = {{"candidates", a.mpi_candidates}, {"np", a.np},           {"search_s_1", s1},
-                  {"search_s_np", s2},              {"speedup", s1 / s2},   {"process_s_1", w1},
-                  {"process_s_np", w2},             {"process_speedup", w1 / w2}, {"same_result", same}};
+      const bool same = j1["best"]["value"] == j2["best"]["value"] && j1["best"]["parameters"] == j2["best"]["parameters"] &&
+                        j1["evaluations"] == j2["evaluations"];
+      // From the ranks' own work (CPU time, not waits): what the split gives on idle cores.
+      const auto& w2 = j2["timing"]["rank_work_s"];
+      const double cpu1 = sum_of(j1["timing"]["rank_cpu_s"]), cpu2max = max_of(j2["timing"]["rank_cpu_s"]);
+      const double balance = w2.empty() ? 0.0 : sum_of(w2) / double(w2.size()) / std::max(1e-12, max_of(w2));
+      j["mpi"] = {{"candidates", a.mpi_candidates},
+                  {"np", a.np},
+                  {"search_s_1", s1},
+                  {"search_s_np", s2},
+                  {"speedup", s1 / s2},
+                  {"process_s_1", w1},
+                  {"process_s_np", w2_s},
+                  {"process_speedup", w1 / w2_s},
+                  {"same_result", same},
+                  {"best_value", j1["best"]["value"]},
+                  {"cpu_s_1", cpu1},
+                  {"rank_cpu_s_np", j2["timing"]["rank_cpu_s"]},
+                  {"rank_work_s_np", w2},
+                  {"balance", balance},
+                  {"cpu_speedup", cpu1 / std::max(1e-12, cpu2max)}};
+      j["targets"]["mpi_speedup_ge_1_7"] = s1 / s2 >= 1.7;
       if (!a.json)
         std::cout << fmt::format(
             "MPI, 6-arm min-max search of {} candidates, 1 thread per rank: 1 rank {:.2f} s, {} ranks {:.2f} s "
-            "(search), speed-up {:.2f}x; whole processes {:.2f} s / {:.2f} s ({:.2f}x); same result: {}\n",
-            a.mpi_candidates, s1, a.np, s2, s1 / s2, w1, w2, w1 / w2, same ? "yes" : "NO");
+            "(search), speed-up {:.2f}x; whole processes {:.2f} s / {:.2f} s ({:.2f}x); same result: {}\n"
+            "  ranks' work: CPU {:.1f} s on 1 rank, at most {:.1f} s per rank on {} (CPU speed-up {:.2f}x), "
+            "balance mean/max {:.3f}\n",
+            a.mpi_candidates, s1, a.np, s2, s1 / s2, w1, w2_s, w1 / w2_s, same ? "yes" : "NO", cpu1, cpu2max, a.np,
+            cpu1 / std::max(1e-12, cpu2max), balance);
     }
   }
+  j["machine"]["load_1min_after"] = load_1min();
+  if (!a.json)
+    std::cout << fmt::format("load average (1 min) before / after: {:.2f} / {:.2f} on {} cores\n",
+                             j["machine"]["load_1min_before"].get<double>(), j["machine"]["load_1min_after"].get<double>(),
+                             std::thread::hardware_concurrency());
   if (a.json) print_json(j);
 }
 

@@ -158,6 +158,12 @@ void run(const Args& a) {
                 {"wall_s", r.wall_s},
                 {"ranks", r.ranks},
                 {"threads", r.threads},
+                {"timing",
+                 {{"sample_s", r.sample_s},
+                  {"local_s", r.local_s},
+                  {"verify_s", r.verify_s},
+                  {"rank_cpu_s", r.rank_cpu_s},
+                  {"rank_work_s", r.rank_work_s}}},
                 {"history", hist_path},
                 {"figure", figure.empty() ? nlohmann::json(nullptr) : nlohmann::json(figure)}});
     return;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -29,6 +30,13 @@ struct SampleRng {
     return double(z >> 11) * 0x1.0p-53;
   }
 };
+
+// CPU seconds of this process (all its threads).
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 std::string default_family(ArmKind t) { return t == ArmKind::Rotating ? "rotating-free" : "fixed-free"; }
 
@@ -167,13 +175,38 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
   }
   std::vector<int> mine;
   for (int i = me; i < M; i += R) mine.push_back(i);
-  std::vector<double> sample_score(M, 0.0);
+  // Timing counters (docs/design.md, Speed): wall time of each phase as rank 0
+  // sees it, and each rank's own work (CPU and wall, without the waits for the
+  // other ranks), which shows how evenly the work was split.
+  auto wall_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  double my_cpu = 0, my_work = 0;
+  auto phase_start = std::chrono::steady_clock::now();
+  double cpu_start = cpu_seconds();
+  auto end_of_work = [&] { my_cpu += cpu_seconds() - cpu_start, my_work += wall_since(phase_start); };
+  auto next_phase = [&](double& phase_s) {
+    phase_s = wall_since(phase_start);
+    phase_start = std::chrono::steady_clock::now();
+    cpu_start = cpu_seconds();
+  };
+
+  // Scores, then point 0's (the family defaults') value, violation, validity.
+  std::vector<double> sample_score(M + 3, 0.0);
   parallel_for(int(mine.size()), res.threads, [&](int j) {
     const int i = mine[j];
-    sample_score[i] = evaluate_candidate(spec, full(X[i].data()), opt).score();
+    const CandidateValue c = evaluate_candidate(spec, full(X[i].data()), opt);
+    sample_score[i] = c.score();
+    if (i == 0) sample_score[M] = c.value, sample_score[M + 1] = c.violation, sample_score[M + 2] = c.valid ? 1 : 0;
     progress.advance();
   });
+  end_of_work();
   ranks.sum(sample_score);
+  res.start_value.value = sample_score[M];
+  res.start_value.violation = sample_score[M + 1];
+  res.start_value.valid = sample_score[M + 2] > 0.5;
+  sample_score.resize(M);
+  next_phase(res.sample_s);
 
   // 2. Local Subplex from the best distinct samples.
   std::vector<int> order(M);
@@ -268,8 +301,10 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
     o[1] = double(std::min(count, per_start));
     for (int k = 0; k < d; ++k) o[2 + k] = bx[k];
   });
+  end_of_work();
   progress.finish();
   ranks.sum(out);
+  next_phase(res.local_s);
 
   // 3. The history in canonical order; verification of the best of each start
   // and of the 4 best samples.
@@ -292,19 +327,45 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
   }
   for (int k = 0; k < std::min(M, 4); ++k) finalists.push_back(X[order[k]]);
   res.evaluations = long(res.history.size());
-  std::vector<CandidateValue> checked(finalists.size());
-  std::vector<WorstCaseResult> worst(finalists.size());
-  parallel_for(int(finalists.size()), res.threads, [&](int k) {
-    checked[k] = evaluate_candidate(spec, full(finalists[k].data()), opt, &worst[k], true);
+  // Finalists split over ranks like the rest; per finalist: value, violation,
+  // valid, then the worst case (min, up_body, roll, pitch, grid_min, evaluations, failures).
+  const int nf = int(finalists.size());
+  constexpr int FW = 12;
+  std::vector<int> my_finalists;
+  for (int k = me; k < nf; k += R) my_finalists.push_back(k);
+  std::vector<double> fin(std::size_t(nf) * FW, 0.0);
+  parallel_for(int(my_finalists.size()), res.threads, [&](int j) {
+    const int k = my_finalists[j];
+    WorstCaseResult w;
+    const CandidateValue c = evaluate_candidate(spec, full(finalists[k].data()), opt, &w, true);
+    double* o = &fin[std::size_t(k) * FW];
+    o[0] = c.value, o[1] = c.violation, o[2] = c.valid ? 1 : 0;
+    o[3] = w.min, o[4] = w.up_body.x(), o[5] = w.up_body.y(), o[6] = w.up_body.z();
+    o[7] = w.roll_deg, o[8] = w.pitch_deg, o[9] = w.grid_min, o[10] = double(w.evaluations), o[11] = double(w.failures);
   });
-  res.verified = int(finalists.size());
+  end_of_work();
+  ranks.sum(fin);
+  next_phase(res.verify_s);
+  std::vector<CandidateValue> checked(nf);
+  std::vector<WorstCaseResult> worst(nf);
+  for (int k = 0; k < nf; ++k) {
+    const double* o = &fin[std::size_t(k) * FW];
+    checked[k].value = o[0], checked[k].violation = o[1], checked[k].valid = o[2] > 0.5;
+    worst[k].min = o[3], worst[k].up_body = Eigen::Vector3d(o[4], o[5], o[6]);
+    worst[k].roll_deg = o[7], worst[k].pitch_deg = o[8], worst[k].grid_min = o[9];
+    worst[k].evaluations = long(o[10]), worst[k].failures = long(o[11]);
+  }
+  res.verified = nf;
   int win = 0;
-  for (int k = 1; k < int(finalists.size()); ++k)
+  for (int k = 1; k < nf; ++k)
     if (checked[k].score() > checked[win].score()) win = k;
   res.values = full(finalists[win].data());
   res.best = checked[win];
   res.worst = worst[win];
-  res.start_value = evaluate_candidate(spec, full(X[0].data()), opt);
+  std::vector<double> work(std::size_t(2 * R), 0.0);
+  work[std::size_t(2 * me)] = my_cpu, work[std::size_t(2 * me + 1)] = my_work;
+  ranks.sum(work);
+  for (int q = 0; q < R; ++q) res.rank_cpu_s.push_back(work[2 * q]), res.rank_work_s.push_back(work[2 * q + 1]);
   if (res.best.violation > 0) {
     const std::string option = cons.min_arm_angle_deg > 0 ? "--min-arm-angle" : "--prop-radius";
     throw InputError("", option,

@@ -12,7 +12,8 @@
 //     from its own generator seeded by (seed, index));
 //  2. local phase: NLopt Subplex (LN_SBPLX, derivative-free, deterministic)
 //     from the best distinct samples, each with an equal share of the budget;
-//  3. verification: the best point of every start and the 4 best samples are
+//  3. verification (split over threads and ranks like the phases before):
+//     the best point of every start and the 4 best samples are
 //     evaluated again with 8 times the worst-case seeds (a design search
 //     finds and exploits any narrow dip of the metric the seeds miss), and
 //     the best verified one wins (ties: the first in index order).
@@ -91,6 +92,12 @@ struct DesignResult {
   std::vector<int> history_phase;  // 0 sample, 1.. local start k+1
   int ranks = 1, threads = 1;
   double wall_s = 0;
+  // Timing counters: wall time of the phases (sample, local starts,
+  // verification) on rank 0, and per rank the CPU and wall time of its own
+  // work (without waiting for the others): max / mean of rank_work_s is the
+  // load imbalance.
+  double sample_s = 0, local_s = 0, verify_s = 0;
+  std::vector<double> rank_cpu_s, rank_work_s;
 };
 
 // Throws InputError on bad options (arm counts, budgets, a family of the other

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <fmt/format.h>
@@ -33,10 +34,26 @@ int launcher_size() {
 }
 
 #ifdef MOMAV_HAVE_MPI
+// Waits for a non-blocking collective without spinning: Open MPI's blocking
+// collectives busy-poll, so a rank that finished its share early would burn a
+// core the other ranks (or other users) need. Polls every 0.2 ms instead.
+void wait_yielding(MPI_Request& req) {
+  int done = 0;
+  for (;;) {
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
+
 void finalize_mpi() {
   int fin = 0;
   MPI_Finalized(&fin);
-  if (!fin) MPI_Finalize();
+  if (fin) return;
+  MPI_Request req;  // ranks that are done wait here for rank 0 (files, figures) without spinning
+  MPI_Ibarrier(MPI_COMM_WORLD, &req);
+  wait_yielding(req);
+  MPI_Finalize();
 }
 #endif
 
@@ -96,8 +113,11 @@ Ranks& Ranks::world(bool require_mpi) {
 
 void Ranks::sum(std::vector<double>& values) const {
 #ifdef MOMAV_HAVE_MPI
-  if (mpi_ && size_ > 1 && !values.empty())
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  if (mpi_ && size_ > 1 && !values.empty()) {
+    MPI_Request req;
+    MPI_Iallreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD, &req);
+    wait_yielding(req);
+  }
 #else
   (void)values;
 #endif
@@ -105,7 +125,11 @@ void Ranks::sum(std::vector<double>& values) const {
 
 void Ranks::barrier() const {
 #ifdef MOMAV_HAVE_MPI
-  if (mpi_ && size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
+  if (mpi_ && size_ > 1) {
+    MPI_Request req;
+    MPI_Ibarrier(MPI_COMM_WORLD, &req);
+    wait_yielding(req);
+  }
 #endif
 }
 
