@@ -26,16 +26,14 @@ struct Args {
 };
 
 void run(const Args& a) {
-  design::FamilyOptions fo;
-  fo.symmetry = parse_symmetry(a.symmetry);
-  fo.independent_axes = a.independent_axes;
-  const design::FamilySpec spec = design::family_spec(a.family, a.arms, fo);
+  const FamilyParams fp = parse_family_params(a.family, a.arms, a.symmetry, a.independent_axes, a.params);
+  const design::FamilySpec& spec = fp.spec;
   std::map<std::string, double> given;
-  for (const auto& p : a.params) {
-    const design::ParameterRange r = design::parse_parameter_range(p);
+  for (std::size_t k = 0; k < fp.params.size(); ++k) {
+    const design::ParameterRange& r = fp.params[k];
     if (r.is_range && r.lo != r.hi)
-      throw InputError("", "--param", fmt::format("'{}': momav family takes NAME=VALUE (use momav sweep for ranges)", p));
-    if (given.count(r.name)) throw InputError("", "--param", fmt::format("'{}' given twice", r.name));
+      throw InputError("", "--param",
+                       fmt::format("'{}': momav family takes NAME=VALUE (use momav sweep for ranges)", a.params[k]));
     given[r.name] = r.lo;
   }
   if (a.list) {

@@ -34,12 +34,9 @@ struct Args {
 
 void run(const Args& a) {
   const WorstMetric metric = parse_worst_metric(a.metric);
-  design::FamilyOptions fo;
-  fo.symmetry = parse_symmetry(a.symmetry);
-  fo.independent_axes = a.independent_axes;
-  const design::FamilySpec spec = design::family_spec(a.family, a.arms, fo);
-  std::vector<design::ParameterRange> ranges;
-  for (const auto& p : a.params) ranges.push_back(design::parse_parameter_range(p));
+  const FamilyParams fp = parse_family_params(a.family, a.arms, a.symmetry, a.independent_axes, a.params);
+  const design::FamilySpec& spec = fp.spec;
+  const std::vector<design::ParameterRange>& ranges = fp.params;
   if (a.threads < 0) throw InputError("", "--threads", "must be >= 0");
   design::SweepOptions so;
   so.objective = parse_objective(a.objective);
