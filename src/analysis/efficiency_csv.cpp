@@ -179,6 +179,8 @@ OrientationMap read_orientation_csv(const std::string& path) {
   return parse_orientation_csv(ss.str(), path);
 }
 
+void detect_orientation_grid(OrientationMap& map) { detect_grid(map); }
+
 OrientationMap orientation_map_from(const EfficiencyMap& map) {
   OrientationMap m;
   m.name = map.name;

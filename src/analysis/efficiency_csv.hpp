@@ -46,6 +46,9 @@ std::optional<PointStatus> parse_point_status(const std::string& s);
 OrientationMap read_orientation_csv(const std::string& path);
 // Same from text; `origin` names the source in messages.
 OrientationMap parse_orientation_csv(const std::string& text, const std::string& origin);
+// Sets is_grid, roll_values and pitch_values of a map built in memory (as the
+// readers do): a regular roll x pitch grid is drawn as a raster.
+void detect_orientation_grid(OrientationMap& map);
 // In-memory conversion of a computed efficiency map (metrics X1, X2).
 OrientationMap orientation_map_from(const EfficiencyMap& map);
 // Geometry name of a CSV file written by `momav efficiency`:

@@ -180,8 +180,9 @@ FaultCase analyze_fault_case(const Airframe& af, const ActuatorFailures& f, cons
   const std::size_t n = grid.points.size();
   c.orientations = n;
   c.status.assign(n, HoverStatus::SolverFailed);
+  c.X1.assign(n, kNaN);
   c.X2.assign(n, kNaN);
-  std::vector<double> X1(n, kNaN), needed(n, kNaN);
+  std::vector<double> needed(n, kNaN);
   std::vector<char> unl_failed(n, 0);
 
   io::Progress quiet("", n, false);
@@ -194,7 +195,7 @@ FaultCase analyze_fault_case(const Airframe& af, const ActuatorFailures& f, cons
       c.status[k] = L.status;
       if (L.ok()) {
         const EfficiencyMetrics m = efficiency_metrics(L.thrust, 1.0);
-        X1[k] = m.X1;
+        c.X1[k] = m.X1;
         c.X2[k] = m.X2;
       }
       if (U.ok()) needed[k] = U.thrust.maxCoeff();
@@ -208,7 +209,7 @@ FaultCase analyze_fault_case(const Airframe& af, const ActuatorFailures& f, cons
   for (std::size_t k = 0; k < n; ++k) {
     if (c.status[k] == HoverStatus::Optimal) {
       ++c.feasible;
-      if (!(X1[k] >= c.X1_min)) c.X1_min = X1[k];
+      if (!(c.X1[k] >= c.X1_min)) c.X1_min = c.X1[k];
       if (!(c.X2[k] >= c.X2_min)) c.X2_min = c.X2[k];
     } else if (c.status[k] == HoverStatus::SolverFailed) {
       ++c.solver_failures;

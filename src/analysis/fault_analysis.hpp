@@ -59,10 +59,10 @@ struct FaultCase {
   std::size_t worst_index = 0;  // grid index of the worst orientation
   double force_margin_N = 0, torque_margin_Nm = 0;  // at the worst orientation; NaN without limits
   bool has_margins = false;
-  // Per orientation (grid order), for maps and figures: status and the
-  // limited allocation's X2 (NaN where not feasible).
+  // Per orientation (grid order), for maps and figures (analysis/fault_maps.hpp):
+  // status and the limited allocation's X1 and X2 (NaN where not feasible).
   std::vector<HoverStatus> status;
-  std::vector<double> X2;
+  std::vector<double> X1, X2;
   bool intact() const { return failed.empty(); }
   // "intact", "motor 2", "motors 1+4", "arm 3 jammed at 40 deg"
   std::string label() const;

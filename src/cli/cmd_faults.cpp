@@ -2,16 +2,20 @@
 // an arm jammed (analysis/fault_analysis.hpp). Exit 3 when some single
 // failure leaves it unable to hover at some orientation within the limits.
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 
 #include "analysis/fault_analysis.hpp"
+#include "analysis/fault_maps.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
 #include "core/airframe.hpp"
 #include "core/rotation.hpp"
 #include "io/data_paths.hpp"
+#include "io/atomic_file.hpp"
 #include "io/errors.hpp"
+#include "render/fault_figure.hpp"
 
 namespace momav::cli {
 namespace {
@@ -31,6 +35,8 @@ struct Args {
   int jam_angle_steps = 36;
   bool json = false;
   int threads = 0;
+  std::string out;  // figure + per-case CSVs; "" = none
+  std::string format = "png";
 };
 
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -90,8 +96,23 @@ void run(const Args& a) {
   opt.polygon_sides = a.polygon_sides;
   opt.jam_angle_steps = a.jam_angle_steps;
   opt.threads = a.threads;
+  const render::FigureFormat format = render::parse_figure_format(a.format, "--format");
+  if (!a.out.empty()) io::ensure_directory(a.out);
   const FaultReport r = analyze_faults(af, grid, opt);
   const bool ok = r.survives_single_failures();
+
+  // --out: the side-by-side figure and one CSV per case.
+  std::string figure;
+  std::vector<std::string> csvs;
+  if (!a.out.empty()) {
+    const std::string stem = "faults_" + af.name + (opt.objective == HoverObjective::MinMax ? "_minmax" : "");
+    for (const FaultCase& c : r.cases) {
+      csvs.push_back((std::filesystem::path(a.out) / (stem + "_" + fault_case_slug(c) + ".csv")).string());
+      write_fault_case_csv(r, c, csvs.back());
+    }
+    figure = (std::filesystem::path(a.out) / (stem + render::extension(format))).string();
+    render::write_fault_figure(r, figure, format);
+  }
 
   if (a.json) {
     nlohmann::json j;
@@ -111,8 +132,12 @@ void run(const Args& a) {
     j["survives_single_failures"] = ok;
     j["seconds"] = r.seconds;
     nlohmann::json cases = nlohmann::json::array();
-    for (const FaultCase& c : r.cases) cases.push_back(case_json(r, c));
+    for (std::size_t k = 0; k < r.cases.size(); ++k) {
+      cases.push_back(case_json(r, r.cases[k]));
+      if (!csvs.empty()) cases.back()["csv"] = csvs[k];
+    }
     j["cases"] = cases;
+    if (!figure.empty()) j["figure"] = figure;
     print_json(j);
   } else {
     std::cout << fmt::format("{}: mass {:g} kg (weight {:.3f} N), {}, {} objective, grid {} ({} orientations)\n",
@@ -149,6 +174,8 @@ void run(const Args& a) {
     }
     std::cout << (ok ? "every single failure leaves hover feasible at every orientation\n"
                      : "some single failure leaves the airframe unable to hover at some orientation\n");
+    if (!figure.empty())
+      std::cout << fmt::format("figure written to {} ({} per-case CSVs beside it)\n", figure, csvs.size());
   }
   set_exit_status(ok ? kExitOk : kExitAnswerNo);
 }
@@ -174,6 +201,10 @@ void setup(CLI::App& parent) {
       ->capture_default_str();
   c->add_flag("--json", args->json, "print the result as JSON on stdout");
   c->add_option("--threads", args->threads, "worker threads (0 = all cores)");
+  c->add_option("--out", args->out,
+                "directory for the figure faults_<name>.<format> (feasibility and X2 maps of every case side by side) "
+                "and one CSV per case");
+  c->add_option("--format", args->format, "figure format: png | svg | pdf")->capture_default_str();
   c->callback([args] { run(*args); });
 }
 

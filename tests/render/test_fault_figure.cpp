@@ -1,0 +1,108 @@
+// `momav faults --out DIR`: the cases' feasibility and X2 maps side by side
+// (render/fault_figure.hpp) and one CSV per case. References: MOMAV at 2.5 kg
+// needs at most 0.25 x weight = 6.13 N per motor intact and 9.19 N with a
+// motor out (docs/faults.md, closed form at the worst orientation), so at an
+// 8 N limit the intact airframe hovers everywhere and each single failure
+// does not: the figure must show red (infeasible) cells in the failure
+// columns exactly where the failure case is infeasible, and none in the
+// intact column.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "analysis/efficiency_csv.hpp"
+#include "analysis/fault_analysis.hpp"
+#include "core/airframe.hpp"
+#include "render/color_scale.hpp"
+#include "render/fault_figure.hpp"
+#include "render/image.hpp"
+#include "test_support.hpp"
+
+namespace momav {
+namespace {
+
+bool near(const std::uint8_t* p, const render::Rgb& c, int tol = 3) {
+  return std::abs(p[0] - c.r * 255) <= tol && std::abs(p[1] - c.g * 255) <= tol && std::abs(p[2] - c.b * 255) <= tol;
+}
+
+TEST(FaultFigure, PanelsPerCaseAndInfeasibleCellsWhereTheCaseCannotHover) {
+  const Airframe af = load_airframe(test::geometry("momav"));
+  FaultOptions o;
+  o.mass_kg = 2.5;
+  o.max_thrust_N = 8.0;
+  o.margins = false;
+  o.progress = false;
+  const OrientationGrid grid = make_grid("paper:10");
+  const FaultReport r = analyze_faults(af, grid, o);
+  ASSERT_EQ(r.cases.size(), 7u);  // intact + 6 single motor failures
+  EXPECT_EQ(r.cases[0].feasible, r.cases[0].orientations);
+  const std::string dir = test::temp_dir("fault_figure");
+  const std::string path = dir + "/f.png";
+  render::write_fault_figure(r, path, render::FigureFormat::Png);
+  const render::RgbaImage img = render::read_png(path);
+  const render::CompositeLayout L = render::composite_layout(7, 2, false);
+  ASSERT_EQ(img.width, L.width);
+  ASSERT_EQ(img.height, L.height);
+  // Pixel of grid orientation (roll, pitch) in column c, row (0 status, 1 X2).
+  auto px = [&](int c, int row, double roll, double pitch) {
+    return img.at(L.panel_x(c) + int((roll + 180) / 360 * L.panel), L.panel_y(row) + int((180 - pitch) / 360 * L.panel));
+  };
+  for (int c = 1; c < 7; ++c) {
+    const FaultCase& fc = r.cases[std::size_t(c)];
+    ASSERT_GT(fc.orientations - fc.feasible, 0u) << fc.label();  // 9.19 N needed > 8 N somewhere
+    int infeasible_checked = 0, feasible_checked = 0;
+    for (std::size_t k = 0; k < grid.points.size(); ++k) {
+      const Orientation& p = grid.points[k];
+      if (std::abs(p.roll_deg) > 170 || std::abs(p.pitch_deg) > 170) continue;  // keep off the panel edges
+      const bool inf = fc.status[k] == HoverStatus::Infeasible;
+      if (inf) {
+        EXPECT_TRUE(near(px(c, 0, p.roll_deg, p.pitch_deg), render::kInfeasibleColor)) << fc.label() << " " << k;
+        // (The X2 row interpolates between cells near the islands' edges: not checked pixel by pixel.)
+        // The intact column at the same orientation is feasible: another colour.
+        EXPECT_TRUE(near(px(0, 0, p.roll_deg, p.pitch_deg), render::kFeasibleColor)) << k;
+        EXPECT_FALSE(near(px(0, 1, p.roll_deg, p.pitch_deg), render::kInfeasibleColor, 40)) << k;
+        ++infeasible_checked;
+      } else if (fc.status[k] == HoverStatus::Optimal && feasible_checked < 50) {
+        EXPECT_TRUE(near(px(c, 0, p.roll_deg, p.pitch_deg), render::kFeasibleColor)) << fc.label() << " " << k;
+        ++feasible_checked;
+      }
+    }
+    EXPECT_GT(infeasible_checked, 0) << fc.label();
+    // The case is named above its column: dark text pixels in the heading band.
+    int dark = 0;
+    for (int y = 48; y < 68; ++y)
+      for (int x = L.panel_x(c) + 20; x < L.panel_x(c) + L.panel; ++x)
+        if (img.at(x, y)[0] < 100) ++dark;
+    EXPECT_GT(dark, 20) << fc.label();
+  }
+  // Failure panels differ from the intact one.
+  EXPECT_NE(img.pixels, render::RgbaImage(img.width, img.height).pixels);
+}
+
+TEST(FaultFigure, CliWritesTheFigureAndOneCsvPerCaseThatPlotReadsBack) {
+  const std::string dir = test::temp_dir("fault_figure_cli");
+  auto r = test::run_momav("-q faults momav --max-thrust 8 --grid paper:20 --no-margins --json --out " + dir);
+  ASSERT_EQ(r.status, 3) << r.err;  // single failures cannot hover everywhere at 8 N
+  const auto j = nlohmann::json::parse(r.out);
+  const std::string fig = j.at("figure").get<std::string>();
+  EXPECT_EQ(fig, dir + "/faults_momav.png");
+  const render::RgbaImage img = render::read_png(fig);
+  EXPECT_EQ(img.width, render::composite_layout(7, 2, false).width);
+  ASSERT_EQ(j.at("cases").size(), 7u);
+  const std::string csv1 = j.at("cases").at(1).at("csv").get<std::string>();
+  EXPECT_EQ(csv1, dir + "/faults_momav_motor_0.csv");
+  const OrientationMap m = read_orientation_csv(csv1);
+  EXPECT_TRUE(m.is_grid);
+  EXPECT_EQ(m.samples.size(), j.at("cases").at(1).at("orientations").get<std::size_t>());
+  EXPECT_EQ(m.count(PointStatus::Feasible), j.at("cases").at(1).at("feasible").get<std::size_t>());
+  EXPECT_EQ(read_orientation_csv(dir + "/faults_momav_intact.csv").count(PointStatus::Infeasible), 0u);
+  r = test::run_momav("plot " + csv1 + " --out " + dir + "/re");
+  EXPECT_EQ(r.status, 0) << r.err;
+  r = test::run_momav("faults momav --format jpg --out " + dir + "/bad");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad/faults_momav.jpg"));
+}
+
+}  // namespace
+}  // namespace momav
