@@ -14,3 +14,6 @@ build/momav plot results/efficiency_{tet_rot,oct_rot,cub_rot,hex_rot,sqr_rot}.cs
 build/momav plot results/efficiency_{oct_fix,cub_fix,odar_fix,o7p_fix,hex_fix}.csv --composite fig3_fixed_tilt_arms \
   --title "Flight efficiency X1, X2 over orientation: drones with fixed-tilt arms (paper Fig. 3)" --out results
 build/momav render $PAPER momav --out results
+# Beyond the paper: MOMAV (13 N motors, 2.5 kg) with any one motor out, maps side by side
+# (exit 3 would mean some single failure cannot hover somewhere: a valid answer, not an error).
+build/momav faults momav --out results || [ $? -eq 3 ]
