@@ -62,8 +62,10 @@ TEST(WorstCaseFast, NeverAboveTheNloptSearch) {
 }
 
 TEST(WorstCaseFast, MinmaxDualAgainstDenseSphere) {
-  // six_minmax_rot: the shipped min-max design (docs/design.md), better than the octahedron.
-  for (const char* name : {"tet_rot", "oct_rot", "cub_rot", "hex_rot", "sqr_rot", "cub_fix", "hex_fix", "six_minmax_rot"}) {
+  // six/seven/eight_minmax_rot: the shipped min-max designs (docs/design.md),
+  // better than the octahedron (2/3) and, seven and eight, than the cube (1/sqrt 2).
+  for (const char* name : {"tet_rot", "oct_rot", "cub_rot", "hex_rot", "sqr_rot", "cub_fix", "hex_fix", "six_minmax_rot",
+                           "seven_minmax_rot", "eight_minmax_rot"}) {
     SCOPED_TRACE(name);
     const Airframe af = load_airframe(test::geometry(name));
     FastWorstCaseOptions o;
@@ -76,6 +78,8 @@ TEST(WorstCaseFast, MinmaxDualAgainstDenseSphere) {
     const WrenchMap map(af, WrenchMap::Options{false});
     EXPECT_NEAR(metric_at(HoverProblem(map, {}, HoverObjective::MinMax), WorstMetric::X2, r.up_body), r.min, 1e-7);
     if (std::string(name) == "six_minmax_rot") EXPECT_GT(r.min, 0.699);
+    if (std::string(name) == "seven_minmax_rot" || std::string(name) == "eight_minmax_rot")
+      EXPECT_GT(r.min, std::sqrt(0.5) + 0.015);
     // Min-max can only raise X2 over least squares.
     EXPECT_GE(r.min, fast_worst_case(af, {}).min - 1e-12);
   }
