@@ -65,3 +65,16 @@ ground_contact:
   stiffness_N_m: 5000
   damping_N_s_m: 80
   friction: 0.5
+# Flight software's reaction to a detected actuator failure that leaves the
+# commanded orientation without a hover allocation (src/flight/setpoint_relaxation.hpp,
+# docs/faults.md): relax the orientation set-point towards a feasible one, or land.
+flight:
+  setpoint_relaxation:
+    thrust_reserve: 0.15     # hover must fit in 85 % of each motor's max thrust (rest: control)
+    max_rate_rad_s: 0.5      # the relaxed orientation set-point turns at most this fast
+    check_period_s: 0.1      # commanded orientation re-checked at 10 Hz
+    bisection_steps: 10      # along the geodesic towards the nearest feasible orientation
+    land_rate_m_s: 0.3       # no feasible orientation: land (as the link-loss landing)
+    touchdown_gap_m: 0.10
+    touchdown_speed_m_s: 0.05
+    touchdown_hold_s: 0.3

@@ -17,6 +17,7 @@
 #include "flight/mocap_settings.hpp"
 #include "flight/remote_radio.hpp"
 #include "flight/remote_script.hpp"
+#include "flight/setpoint_relaxation.hpp"
 #include "flight/sim_flight.hpp"
 #include "flight/telemetry_sender.hpp"
 #include "flight/udp_pose_source.hpp"
@@ -293,6 +294,9 @@ void run_hardware(const Args& a) {
   lo.failure_detection = hwc.failure_detection;
   log.reserve(std::size_t(limit * a.rate) + 16);
   FlightLoop loop(af, *alloc, pid, link, *pose, *sp, log, lo);
+  // After a detected failure: relax the orientation set-point, or land (docs/faults.md).
+  SetpointRelaxation relax(af, load_setpoint_relaxation_config(af_path));
+  loop.set_setpoint_relaxation(&relax);
   const auto telemetry = make_telemetry(a, loop);
   // The transmitter: arming by its switch, set-points from its sticks (stdin arm/disarm is off).
   std::unique_ptr<RemoteConfig> rc;

@@ -20,12 +20,24 @@ bool ActuatorFailures::operator==(const ActuatorFailures& o) const {
 }
 
 DegradedAirframe apply_failures(const Airframe& intact, const ActuatorFailures& f) {
+  DegradedAirframe d;
+  d.airframe = intact;
+  d.original_arm.reserve(intact.arms.size());
+  apply_failures(intact, f, d);
+  return d;
+}
+
+void apply_failures(const Airframe& intact, const ActuatorFailures& f, DegradedAirframe& d) {
   const int n = intact.arm_count();
   if (n < 32 && ((f.motor_out | f.arm_jammed) >> n) != 0)
     throw std::invalid_argument("apply_failures: failed arm index outside the airframe");
-  DegradedAirframe d;
-  d.airframe = intact;
-  d.airframe.arms.clear();
+  d.airframe.motor = intact.motor;
+  d.airframe.mass_kg = intact.mass_kg;
+  d.airframe.inertia_kg_m2 = intact.inertia_kg_m2;
+  d.airframe.gravity_m_s2 = intact.gravity_m_s2;
+  d.airframe.arms.clear();  // keeps the capacity
+  d.original_arm.clear();
+  d.push_only = 0;
   for (int i = 0; i < n; ++i) {
     if (f.motor_failed(i)) continue;
     Arm arm = intact.arms[std::size_t(i)];
@@ -38,7 +50,6 @@ DegradedAirframe apply_failures(const Airframe& intact, const ActuatorFailures& 
     d.airframe.arms.push_back(arm);
   }
   d.rank = actuation_rank(d.airframe);
-  return d;
 }
 
 HoverLimits degraded_limits(const DegradedAirframe& d, const HoverLimits& intact) {

@@ -55,6 +55,11 @@ struct DegradedAirframe {
 };
 // Throws std::invalid_argument for an arm index outside the airframe.
 DegradedAirframe apply_failures(const Airframe& intact, const ActuatorFailures& failures);
+// The same into `out`, without heap allocation once `out` holds a copy of
+// `intact` (out.airframe = intact; out.original_arm with capacity for its
+// arms): the flight module re-derives the degraded airframe in the tick a
+// failure is detected (flight/setpoint_relaxation.hpp).
+void apply_failures(const Airframe& intact, const ActuatorFailures& failures, DegradedAirframe& out);
 
 // Hover limits of the degraded airframe (units of the weight), from the
 // intact airframe's per-arm limits `intact_max_thrust` (empty = none): the

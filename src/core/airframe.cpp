@@ -43,9 +43,11 @@ int actuation_rank(const Airframe& a) {
   mean_r /= a.arm_count();
   if (!(mean_r > 0)) mean_r = 1;
   WrenchMap map(a, WrenchMap::Options{false});
-  Eigen::MatrixXd A = map.matrix();
+  // Fixed-capacity types: no heap allocation (the flight module calls this
+  // in the tick a failure is detected, core/actuator_failures.hpp).
+  EffectivenessMatrix A = map.matrix();
   A.bottomRows<3>() /= mean_r;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+  Eigen::JacobiSVD<EffectivenessMatrix> svd(A);
   const auto& s = svd.singularValues();
   int rank = 0;
   for (int k = 0; k < s.size(); ++k)

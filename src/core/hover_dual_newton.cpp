@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace momav {
@@ -32,7 +33,7 @@ class Dual {
   // that infeasibility always has a finite certificate.
   Dual(const WrenchMap& map, const HoverLimits& limits, double cap, double big) : A_(map.matrix()) {
     const Airframe& af = map.airframe();
-    sets_.resize(af.arm_count());
+    n_sets_ = af.arm_count();
     max_objective_ = 0;
     for (int i = 0; i < af.arm_count(); ++i) {
       ArmSet& s = sets_[i];
@@ -61,7 +62,8 @@ class Dual {
     e.support = 0;
     // J is block diagonal (1x1 or 2x2 blocks); H = sum_i A_i J_i A_i^T.
     if (need_hessian) e.H.setZero();
-    for (const ArmSet& s : sets_) {
+    for (int k = 0; k < n_sets_; ++k) {
+      const ArmSet& s = sets_[std::size_t(k)];
       const int o = s.offset;
       if (s.disk) {
         const Eigen::Vector2d y(0.5 * v(o), 0.5 * v(o + 1));
@@ -101,7 +103,8 @@ class Dual {
 
  private:
   const EffectivenessMatrix& A_;
-  std::vector<ArmSet> sets_;
+  std::array<ArmSet, kMaxArms> sets_{};  // fixed size: no heap allocation per solve
+  int n_sets_ = 0;
   double max_objective_ = 0;
 };
 
@@ -140,7 +143,8 @@ HoverResult solve_hover_dual_newton(const WrenchMap& map, const HoverLimits& lim
     if ((bounded && e.g > dual.max_objective() * (1 + 1e-9) + 1e-12) ||
         (std::isfinite(e.support) && sep > 1e-10 * lambda.norm() * std::max(1.0, target.norm()))) {
       r.status = HoverStatus::Infeasible;
-      r.message = "no allocation within the limits (dual certificate)";
+      if (opt.certificate) *opt.certificate = lambda;
+      if (opt.messages) r.message = "no allocation within the limits (dual certificate)";
       return r;
     }
     if (it == opt.max_iterations) break;
@@ -187,7 +191,7 @@ HoverResult solve_hover_dual_newton(const WrenchMap& map, const HoverLimits& lim
     dual.evaluate(lambda, target, e, true);
   }
   r.status = HoverStatus::SolverFailed;
-  r.message = "dual Newton did not converge";
+  if (opt.messages) r.message = "dual Newton did not converge";
   return r;
 }
 

@@ -24,6 +24,12 @@ struct DualNewtonOptions {
   double cap = std::numeric_limits<double>::infinity();
   int max_iterations = 200;
   double tolerance = 1e-12;  // on |A w - t| relative to max(1, |t|)
+  // Fill HoverResult::message when not optimal. false: no heap allocation at
+  // all (the flight module's feasibility checks, flight/setpoint_relaxation.hpp).
+  bool messages = true;
+  // When given and the result is Infeasible: the dual point that certifies it
+  // (the min-max bisection turns it into a lower bound, core/hover_minmax.cpp).
+  Eigen::Matrix<double, 6, 1>* certificate = nullptr;
 };
 
 // status Optimal (w, thrust filled), Infeasible (certified) or SolverFailed

@@ -19,7 +19,7 @@ const char* to_string(HoverStatus s) {
 
 HoverProblem::HoverProblem(const WrenchMap& map, HoverLimits limits, HoverObjective objective)
     : map_(&map), limits_(std::move(limits)), objective_(objective) {
-  const Eigen::MatrixXd A = map.matrix();
+  const EffectivenessMatrix& A = map.matrix();  // fixed capacity: no heap allocation
   // P = A^T (A A^T)^-1; A has full row rank (validated airframe).
   const Eigen::Matrix<double, 6, 6> AAt = A * A.transpose();
   P_ = A.transpose() * AAt.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "flight/setpoint_relaxation.hpp"
 #include "io/interrupt.hpp"
 
 namespace momav {
@@ -132,6 +133,7 @@ bool FlightLoop::tick(double now) {
   if (arming_.armed()) {
     const double tt = now - t_armed_;
     sp = op_ ? operator_setpoint() : sp_.at(tt);
+    if (relax_) sp = relaxed_setpoint(sp, now, dt);
     PoseTarget target{sp.position_m, sp.orientation, sp.velocity_m_s, sp.angular_velocity_rad_s};
     const bool polyfit = o_.estimator.kind == EstimatorKind::PolynomialFit;
     const StateEstimate& e = est_.estimate();
@@ -167,7 +169,7 @@ bool FlightLoop::tick(double now) {
         arm_sp_[i] = out.arm_angle_rad[i];
       }
     }
-    if (!op_ && tt >= sp_.duration_s()) {
+    if (!op_ && tt >= sp_.duration_s() && !relaxation_landing()) {
       arming_.request_disarm();
       done_ = true;
       log_.event(now, "trajectory complete; disarmed");
@@ -182,6 +184,7 @@ bool FlightLoop::tick(double now) {
   const int known_failures = detector_.detected_count();
   if (arming_.armed() && arming_.fault() == Fault::None && detector_.update(now, throttle_, arm_sp_, hw_)) {
     alloc_.set_failures(detector_.failures());
+    if (relax_) relax_->on_failures(detector_.failures(), now, log_);
     for (int k = known_failures; k < detector_.detected_count(); ++k) {
       const DetectedFailure& f = detector_.detected(k);
       std::snprintf(d, sizeof d, "FAILURE %s on arm %d detected (symptom since %.3f s); allocator reconfigured",

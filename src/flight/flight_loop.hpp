@@ -46,6 +46,7 @@ struct FlightLoopOptions {
 };
 
 class OperatorLogic;
+class SetpointRelaxation;
 
 class FlightLoop {
  public:
@@ -78,6 +79,9 @@ class FlightLoop {
   double first_armed_time_s() const { return t_first_armed_; }  // -1: never armed
   int wrench_rejections() const { return wrench_rejections_; }
   const FailureDetector& failure_detector() const { return detector_; }
+  // After a detected failure: relax the orientation set-point or land
+  // (flight/setpoint_relaxation.hpp); nullptr = none. Before start().
+  void set_setpoint_relaxation(SetpointRelaxation* r) { relax_ = r; }
 
   double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
 
@@ -89,6 +93,8 @@ class FlightLoop {
   void arm_now(double now);
   void operator_tick(double now, double dt, bool pose_fresh);  // flight_loop_operator.cpp
   Setpoint operator_setpoint() const;
+  Setpoint relaxed_setpoint(const Setpoint& sp, double now, double dt);  // flight_loop_relaxation.cpp
+  bool relaxation_landing() const;
 
   const Airframe& af_;
   Allocator& alloc_;
@@ -121,6 +127,7 @@ class FlightLoop {
   int wrench_rejections_ = 0;
   bool wrench_prev_ = false;
   FailureDetector detector_;
+  SetpointRelaxation* relax_ = nullptr;
 };
 
 }  // namespace momav

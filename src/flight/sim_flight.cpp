@@ -104,6 +104,8 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
     op_ = std::make_unique<OperatorLogic>(*o.remote, *o.radio);
     loop_->set_operator(op_.get());
   }
+  relax_ = std::make_unique<SetpointRelaxation>(airframe_, load_setpoint_relaxation_config(af_path));
+  loop_->set_setpoint_relaxation(relax_.get());
   log_.reserve(std::size_t(limit * lo.rate_hz) + 16);
 }
 

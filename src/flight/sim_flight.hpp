@@ -14,6 +14,7 @@
 #include "flight/sim_mocap_pose_source.hpp"
 #include "flight/flight_outcome.hpp"
 #include "flight/operator_logic.hpp"
+#include "flight/setpoint_relaxation.hpp"
 #include "flight/takeoff_landing.hpp"
 #include "hardware/hardware_config.hpp"
 #include "sim/momav_plant.hpp"
@@ -94,6 +95,8 @@ class SimFlight {
   // Arming, take-off, landing, link losses (ground truth from the contact model).
   FlightOutcome outcome() const;
   const std::vector<InjectedFailure>& injected() const { return o_.inject; }
+  // After a detected failure (airframe file's flight: setpoint_relaxation:).
+  const SetpointRelaxation& setpoint_relaxation() const { return *relax_; }
 
  private:
   SimFlightOptions o_;
@@ -110,6 +113,7 @@ class SimFlight {
   std::unique_ptr<FlightLoop> loop_;
   std::unique_ptr<TakeoffLandingSetpoints> grounded_;
   std::unique_ptr<OperatorLogic> op_;
+  std::unique_ptr<SetpointRelaxation> relax_;
   long ticks_ = 0;
 };
 

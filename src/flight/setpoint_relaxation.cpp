@@ -1,0 +1,305 @@
+// Orientation set-point relaxation and failure landing after a detected
+// actuator failure (flight/setpoint_relaxation.hpp).
+#include "flight/setpoint_relaxation.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/hover_dual_newton.hpp"
+#include "core/rotation.hpp"
+#include "io/errors.hpp"
+
+namespace momav {
+namespace {
+
+SetpointRelaxationConfig config_from(const YAML::Node& root, const std::string& file) {
+  SetpointRelaxationConfig c;
+  if (!root || !root.IsMap()) return c;
+  const YAML::Node flight = root["flight"];
+  if (!flight || flight.IsNull()) return c;
+  if (!flight.IsMap()) throw InputError(file, "flight", "expected a mapping");
+  const YAML::Node s = flight["setpoint_relaxation"];
+  if (!s || s.IsNull()) return c;
+  if (!s.IsMap()) throw InputError(file, "flight.setpoint_relaxation", "expected a mapping");
+  const std::pair<const char*, double*> keys[] = {{"thrust_reserve", &c.thrust_reserve},
+                                                  {"max_rate_rad_s", &c.max_rate_rad_s},
+                                                  {"check_period_s", &c.check_period_s},
+                                                  {"land_rate_m_s", &c.land_rate_m_s},
+                                                  {"max_acceleration_m_s2", &c.max_acceleration_m_s2},
+                                                  {"touchdown_gap_m", &c.touchdown_gap_m},
+                                                  {"touchdown_speed_m_s", &c.touchdown_speed_m_s},
+                                                  {"touchdown_hold_s", &c.touchdown_hold_s}};
+  for (const auto& kv : s) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string field = "flight.setpoint_relaxation." + key;
+    try {
+      if (key == "enabled") {
+        c.enabled = kv.second.as<bool>();
+        continue;
+      }
+      if (key == "bisection_steps") {
+        c.bisection_steps = kv.second.as<int>();
+        if (c.bisection_steps < 1 || c.bisection_steps > 60) throw InputError(file, field, "must be from 1 to 60");
+        continue;
+      }
+      bool known = false;
+      for (const auto& [name, ptr] : keys) {
+        if (key != name) continue;
+        known = true;
+        const double v = kv.second.as<double>();
+        const bool reserve = ptr == &c.thrust_reserve;
+        if (!std::isfinite(v) || (reserve ? (v < 0 || v >= 1) : !(v > 0)))
+          throw InputError(file, field, reserve ? "must be from 0 to below 1" : "must be a positive number");
+        *ptr = v;
+      }
+      if (!known) throw InputError(file, field, "unknown key");
+    } catch (const YAML::Exception&) {
+      throw InputError(file, field, key == "enabled" ? "expected true or false" : "expected a number");
+    }
+  }
+  return c;
+}
+
+// Intact per-arm limits in units of the weight: the file's max_thrust_N, at
+// most the thrust constant (throttle 1), times the usable fraction.
+HoverLimits flight_limits(const Airframe& af, double fraction) {
+  HoverLimits lim;
+  const double weight = af.mass_kg.value_or(0.0) * af.gravity_m_s2;
+  bool any = false;
+  ArmVector m(af.arm_count());
+  for (int i = 0; i < af.arm_count(); ++i) {
+    double f = af.arms[std::size_t(i)].max_thrust_N;
+    if (af.motor.has_thrust()) f = std::min(f, af.motor.thrust_constant_N);
+    m(i) = std::isfinite(f) && weight > 0 ? fraction * f / weight : std::numeric_limits<double>::infinity();
+    any = any || std::isfinite(m(i));
+  }
+  if (any) lim.max_thrust = m;
+  return lim;
+}
+
+DegradedAirframe prepared(const Airframe& intact) {
+  DegradedAirframe d;
+  d.airframe = intact;
+  d.airframe.arms.reserve(std::size_t(kMaxArms));
+  d.original_arm.reserve(std::size_t(kMaxArms));
+  apply_failures(intact, ActuatorFailures{}, d);
+  return d;
+}
+
+}  // namespace
+
+SetpointRelaxationConfig load_setpoint_relaxation_config(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("cannot read: ") + e.what());
+  }
+  return config_from(root, path);
+}
+
+SetpointRelaxationConfig parse_setpoint_relaxation_config(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(origin, "", std::string("cannot read: ") + e.what());
+  }
+  return config_from(root, origin);
+}
+
+const char* to_string(RelaxationMode m) {
+  switch (m) {
+    case RelaxationMode::Off: return "off";
+    case RelaxationMode::Scanning: return "scanning";
+    case RelaxationMode::Relaxing: return "relaxing";
+    case RelaxationMode::Landing: return "landing";
+  }
+  return "?";
+}
+
+// ---- HoverFeasibility ----
+
+HoverFeasibility::HoverFeasibility(const Airframe& intact, double fraction)
+    : intact_(intact),
+      intact_limits_(flight_limits(intact, fraction)),
+      d_(prepared(intact)),
+      limits_(degraded_limits(d_, intact_limits_)),
+      map_(d_.airframe, WrenchMap::Options{true}),
+      problem_(map_, limits_) {}
+
+void HoverFeasibility::set_failures(const ActuatorFailures& f) {
+  apply_failures(intact_, f, d_);
+  limits_ = degraded_limits(d_, intact_limits_);
+  map_ = WrenchMap(d_.airframe, WrenchMap::Options{true});
+  if (d_.fully_actuated()) problem_ = HoverProblem(map_, limits_);
+}
+
+bool HoverFeasibility::feasible(const Eigen::Vector3d& up) const {
+  ++checks_;
+  if (!d_.fully_actuated() || d_.airframe.arms.empty()) return false;
+  Wrench t;
+  t << up, Eigen::Vector3d::Zero();
+  const DofVector w = problem_.least_norm(t);
+  if (problem_.within_limits(w)) return true;
+  DualNewtonOptions o;
+  o.messages = false;
+  return solve_hover_dual_newton(map_, limits_, t, o).status == HoverStatus::Optimal;
+}
+
+// ---- SetpointRelaxation ----
+
+SetpointRelaxation::SetpointRelaxation(const Airframe& intact, const SetpointRelaxationConfig& c)
+    : c_(c), feas_(intact, 1.0 - c.thrust_reserve) {
+  // Fibonacci sphere of gravity directions (as orientation_grid's sphere:N).
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int k = 0; k < kSphere; ++k) {
+    const double z = 1.0 - (2.0 * k + 1.0) / kSphere;
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    sphere_[std::size_t(k)] = Eigen::Vector3d(r * std::cos(golden * k), r * std::sin(golden * k), z);
+  }
+}
+
+void SetpointRelaxation::on_failures(const ActuatorFailures& f, double now, FlightLog& log) {
+  if (!c_.enabled || mode_ == RelaxationMode::Landing) return;
+  feas_.set_failures(f);
+  scanned_ = n_feasible_ = 0;
+  ok_.fill(false);
+  // correction_ is kept until the scan is done: as commanded, or as relaxed so far.
+  mode_ = RelaxationMode::Scanning;
+  char line[FlightLog::kEventChars];
+  std::snprintf(line, sizeof line, "failure reaction: %d actuators left, %s; checking where hover is still feasible",
+                feas_.degraded().airframe.arm_count(),
+                feas_.fully_actuated() ? "still fully actuated" : "NOT fully actuated");
+  log.event(now, line);
+}
+
+Eigen::Quaterniond SetpointRelaxation::turn_towards(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to,
+                                                    double dt) const {
+  const double angle = from.angularDistance(to);
+  const double step = c_.max_rate_rad_s * dt;
+  if (angle <= step || angle < 1e-12) return to;
+  return from.slerp(step / angle, to).normalized();
+}
+
+Eigen::Quaterniond SetpointRelaxation::relax_target(const Eigen::Quaterniond& q_cmd) const {
+  // Body-frame gravity direction of the command (up_b = R^T z).
+  const Eigen::Vector3d up = q_cmd.conjugate() * Eigen::Vector3d::UnitZ();
+  if (feas_.feasible(up)) return q_cmd;
+  // Nearest feasible sphere direction.
+  int best = -1;
+  double best_dot = -2;
+  for (int k = 0; k < kSphere; ++k)
+    if (ok_[std::size_t(k)] && sphere_[std::size_t(k)].dot(up) > best_dot) best_dot = sphere_[std::size_t(k)].dot(up), best = k;
+  if (best < 0) return q_cmd;
+  const Eigen::Vector3d& ref = sphere_[std::size_t(best)];
+  // Body rotation D with D^T up = ref: the tilt q_cmd * D(s), s in [0, 1]
+  // turns the gravity direction along the great circle from up to ref.
+  Eigen::Vector3d axis = ref.cross(up);
+  const double angle = std::atan2(axis.norm(), ref.dot(up));
+  if (axis.norm() < 1e-12) axis = up.unitOrthogonal();
+  axis.normalize();
+  auto up_at = [&](double s) -> Eigen::Vector3d {
+    return Eigen::AngleAxisd(s * angle, axis).toRotationMatrix().transpose() * up;
+  };
+  double lo = 0, hi = 1;  // lo infeasible, hi feasible
+  for (int k = 0; k < c_.bisection_steps; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    if (feas_.feasible(up_at(mid))) hi = mid;
+    else lo = mid;
+  }
+  return (q_cmd * Eigen::Quaterniond(Eigen::AngleAxisd(hi * angle, axis))).normalized();
+}
+
+void SetpointRelaxation::begin_landing(const Eigen::Vector3d& p, double now, FlightLog& log, const char* why) {
+  mode_ = RelaxationMode::Landing;
+  land_xy_ = p;
+  z_.reset(p.z(), 0.0);
+  land_yaw_ = euler_zyx(out_q_.toRotationMatrix())[2];
+  touchdown_since_ = -1;
+  char line[FlightLog::kEventChars];
+  std::snprintf(line, sizeof line, "failure reaction: %s; landing at %.2f m/s (x, y, yaw held, level)", why,
+                c_.land_rate_m_s);
+  log.event(now, line);
+}
+
+RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double dt, const Eigen::Vector3d& pos,
+                                        const Eigen::Vector3d& vel, FlightLog& log) {
+  RelaxationStep out;
+  out.setpoint = cmd;
+  if (mode_ == RelaxationMode::Off) {
+    out_q_ = cmd.orientation;
+    return out;
+  }
+
+  if (mode_ == RelaxationMode::Scanning) {
+    if (!feas_.fully_actuated()) {
+      begin_landing(cmd.position_m, now, log, "the remaining actuators cannot control all six degrees of freedom");
+    } else {
+      const int end = std::min(kSphere, scanned_ + kScanPerTick);
+      for (; scanned_ < end; ++scanned_)
+        if ((ok_[std::size_t(scanned_)] = feas_.feasible(sphere_[std::size_t(scanned_)]))) ++n_feasible_;
+      if (scanned_ == kSphere) {
+        char line[FlightLog::kEventChars];
+        if (n_feasible_ == 0) {
+          begin_landing(cmd.position_m, now, log, "hover is feasible at no orientation (0 of 128 checked)");
+        } else {
+          mode_ = RelaxationMode::Relaxing;
+          next_check_ = now;
+          std::snprintf(line, sizeof line,
+                        "failure reaction: hover feasible at %d of %d orientations checked; orientation set-point "
+                        "relaxed where it is not",
+                        n_feasible_, kSphere);
+          log.event(now, line);
+        }
+      }
+    }
+  }
+
+  if (mode_ == RelaxationMode::Landing) {
+    z_.step(z_.p - 10.0, c_.land_rate_m_s, c_.max_acceleration_m_s2, dt);
+    out.setpoint.position_m = Eigen::Vector3d(land_xy_.x(), land_xy_.y(), z_.p);
+    out.setpoint.velocity_m_s = Eigen::Vector3d(0, 0, z_.v);
+    out.setpoint.angular_velocity_rad_s.setZero();
+    out_q_ = turn_towards(out_q_, quaternion_zyx(0, 0, land_yaw_), dt);
+    const bool still = std::abs(vel.z()) < c_.touchdown_speed_m_s;
+    const bool gap = pos.z() - z_.p >= c_.touchdown_gap_m;
+    if (still && gap) {
+      if (touchdown_since_ < 0) touchdown_since_ = now;
+      if (now - touchdown_since_ >= c_.touchdown_hold_s - 1e-9 && !touched_down_) {
+        touched_down_ = true;
+        out.disarm = true;
+        out.why = "touchdown: disarmed (failure landing)";
+      }
+    } else {
+      touchdown_since_ = -1;
+    }
+  } else {
+    // Relaxing (and scanning): the flown orientation is the command tilted by
+    // a body-frame correction; the rate limit applies to the correction only,
+    // so the command's own motion (and its angular-velocity feed-forward) is
+    // followed as before.
+    if (mode_ == RelaxationMode::Relaxing && now >= next_check_ - 1e-9) {
+      const Eigen::Quaterniond target = relax_target(cmd.orientation);
+      correction_ = (cmd.orientation.conjugate() * target).normalized();
+      next_check_ = now + c_.check_period_s;
+    }
+    correction_out_ = turn_towards(correction_out_, correction_, dt);
+    out_q_ = (cmd.orientation * correction_out_).normalized();
+  }
+
+  out.setpoint.orientation = out_q_;
+  const double relax = out_q_.angularDistance(cmd.orientation);
+  if (relax > 1e-9) {
+    ++relaxed_ticks_;
+    out.setpoint.rpy_deg = euler_zyx(out_q_.toRotationMatrix()) * 180.0 / M_PI;
+  }
+  max_relax_ = std::max(max_relax_, relax);
+  return out;
+}
+
+}  // namespace momav

@@ -1,0 +1,148 @@
+#pragma once
+// What the flight does when a detected actuator failure (flight/failure_detector.hpp)
+// leaves the commanded orientation without a hover allocation (docs/faults.md):
+//  * the degraded airframe is derived as in `momav faults` (apply_failures,
+//    degraded_limits, WrenchMap, HoverProblem and the exact dual Newton solver
+//    of core/, the same code): hover at a gravity direction is feasible when
+//    an allocation reaches m g up with zero torque within
+//    (1 - thrust_reserve) x each motor's max thrust (the file's max_thrust_N,
+//    at most the thrust constant: throttle 1), jammed arms pushing only. The
+//    reserve keeps authority for control.
+//  * after the failure a sphere of 128 gravity directions is checked, 16 per
+//    tick (8 ticks). No feasible direction, or the remaining actuators no
+//    longer span the six wrench directions: **land** (below).
+//  * otherwise the orientation set-point is **relaxed**: every check_period_s
+//    (and in the first tick after the scan) the commanded orientation is
+//    tested; where it is infeasible, the set-point is the orientation on the
+//    geodesic from the commanded one towards the nearest feasible sphere
+//    direction (a pure tilt: yaw kept) closest to the commanded one, found by
+//    bisection on the feasibility test (bisection_steps halvings; the
+//    returned end is always feasible). The flown set-point turns towards that
+//    target at most max_rate_rad_s, and back to the commanded orientation at
+//    the same rate once that is feasible again: the flown orientation is the
+//    command times a body-frame tilt, and the rate limit applies to the tilt,
+//    so the command's own motion and angular-velocity feed-forward are
+//    followed unchanged. Position set-points are not changed.
+//  * **land**: x, y and yaw held, roll and pitch turned to level at
+//    max_rate_rad_s, z descending at land_rate_m_s (the navigator's axis
+//    limiter, flight/operator_navigator.hpp, as the operator's link-loss
+//    landing); touchdown (the set-point touchdown_gap_m below the drone while
+//    |vz| < touchdown_speed_m_s for touchdown_hold_s, the rule of
+//    flight/operator_logic.hpp) disarms and ends the flight. Latched.
+// Numbers: the airframe file's `flight: setpoint_relaxation:` section.
+// No heap allocation after construction (fixed-size types throughout; the
+// per-tick cost is one feasibility test per check and 16 during the scan).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+
+#include "core/actuator_failures.hpp"
+#include "core/airframe.hpp"
+#include "core/hover_problem.hpp"
+#include "core/wrench_map.hpp"
+#include "flight/flight_log.hpp"
+#include "flight/operator_navigator.hpp"
+#include "flight/setpoint_trajectory.hpp"
+
+namespace momav {
+
+struct SetpointRelaxationConfig {
+  bool enabled = true;
+  double thrust_reserve = 0.15;    // hover must fit in (1 - reserve) x max thrust per motor
+  double max_rate_rad_s = 0.5;     // the flown orientation set-point turns at most this fast
+  double check_period_s = 0.1;     // re-check of the commanded orientation
+  int bisection_steps = 10;        // along the geodesic (1/1024 of the way)
+  double land_rate_m_s = 0.3;
+  double max_acceleration_m_s2 = 0.5;
+  double touchdown_gap_m = 0.10, touchdown_speed_m_s = 0.05, touchdown_hold_s = 0.3;
+};
+// The airframe file's `flight: setpoint_relaxation:` section (all keys
+// optional; absent section: defaults). InputError naming file and field.
+SetpointRelaxationConfig load_setpoint_relaxation_config(const std::string& airframe_path);
+SetpointRelaxationConfig parse_setpoint_relaxation_config(const std::string& yaml_text, const std::string& origin);
+
+// Hover feasibility of the airframe with failed actuators, in the flight
+// loop: set_failures() and feasible() do not allocate.
+class HoverFeasibility {
+ public:
+  // thrust_fraction: share of each motor's max thrust hover may use.
+  HoverFeasibility(const Airframe& intact, double thrust_fraction);
+  HoverFeasibility(const HoverFeasibility&) = delete;
+  HoverFeasibility& operator=(const HoverFeasibility&) = delete;
+  void set_failures(const ActuatorFailures& f);
+  bool fully_actuated() const { return d_.fully_actuated(); }
+  // Hover (m g along up, zero torque) at the gravity direction up_body (unit, body frame).
+  bool feasible(const Eigen::Vector3d& up_body) const;
+  long checks() const { return checks_; }
+  const DegradedAirframe& degraded() const { return d_; }
+  const HoverLimits& limits() const { return limits_; }  // units of the weight
+
+ private:
+  const Airframe& intact_;
+  HoverLimits intact_limits_;  // units of the weight, scaled by thrust_fraction
+  DegradedAirframe d_;
+  HoverLimits limits_;
+  WrenchMap map_;
+  HoverProblem problem_;
+  mutable long checks_ = 0;
+};
+
+enum class RelaxationMode { Off, Scanning, Relaxing, Landing };
+const char* to_string(RelaxationMode m);
+
+struct RelaxationStep {
+  Setpoint setpoint;  // what to fly
+  bool disarm = false;  // touchdown: disarm and end the flight
+  const char* why = "";
+};
+
+class SetpointRelaxation {
+ public:
+  static constexpr int kSphere = 128, kScanPerTick = 16;
+  SetpointRelaxation(const Airframe& intact, const SetpointRelaxationConfig& config = {});
+
+  // In the tick a new failure was detected (failures: all detected so far).
+  void on_failures(const ActuatorFailures& failures, double now_s, FlightLog& log);
+  // Every armed tick: the commanded set-point in, the one to fly out.
+  RelaxationStep step(const Setpoint& commanded, double now_s, double dt_s, const Eigen::Vector3d& position_m,
+                      const Eigen::Vector3d& velocity_m_s, FlightLog& log);
+
+  RelaxationMode mode() const { return mode_; }
+  bool landing() const { return mode_ == RelaxationMode::Landing; }
+  // Largest angle between the flown and the commanded orientation so far (rad).
+  double max_relaxation_rad() const { return max_relax_; }
+  // Ticks in which the flown orientation differed from the commanded one.
+  long relaxed_ticks() const { return relaxed_ticks_; }
+  int feasible_directions() const { return n_feasible_; }  // of kSphere, after the scan
+  bool touched_down() const { return touched_down_; }
+  const HoverFeasibility& feasibility() const { return feas_; }
+  const SetpointRelaxationConfig& config() const { return c_; }
+  // Where hover is infeasible at the commanded up (body frame): the relaxed
+  // up found by the geodesic bisection (for tests; allocation-free).
+  Eigen::Quaterniond relax_target(const Eigen::Quaterniond& commanded) const;
+
+ private:
+  void begin_landing(const Eigen::Vector3d& position_m, double now_s, FlightLog& log, const char* why);
+  Eigen::Quaterniond turn_towards(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to, double dt) const;
+
+  SetpointRelaxationConfig c_;
+  HoverFeasibility feas_;
+  std::array<Eigen::Vector3d, kSphere> sphere_{};
+  std::array<bool, kSphere> ok_{};
+  int scanned_ = 0, n_feasible_ = 0;
+  RelaxationMode mode_ = RelaxationMode::Off;
+  Eigen::Quaterniond out_q_ = Eigen::Quaterniond::Identity();       // flown orientation
+  Eigen::Quaterniond correction_ = Eigen::Quaterniond::Identity();  // target body-frame tilt of the command
+  Eigen::Quaterniond correction_out_ = Eigen::Quaterniond::Identity();  // flown tilt (rate-limited towards the target)
+  double next_check_ = 0;
+  double max_relax_ = 0;
+  long relaxed_ticks_ = 0;
+  // Landing.
+  AxisLimiter z_;
+  Eigen::Vector3d land_xy_ = Eigen::Vector3d::Zero();
+  double land_yaw_ = 0, touchdown_since_ = -1;
+  bool touched_down_ = false;
+};
+
+}  // namespace momav
