@@ -2,18 +2,48 @@
 // dual-Newton feasibility decisions (see hover_minmax.hpp).
 #include "core/hover_minmax.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
 #include "core/hover_dual_newton.hpp"
 
 namespace momav {
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+// Weak-duality lower bound on the min-max cap: for any allocation A w = t,
+//   lambda^T t = sum_i (A_i^T lambda)^T w_i <= max_i |w_i| * sigma(lambda),
+// sigma(lambda) = sum_i max over the unit set of arm i of (A_i^T lambda)^T w_i
+// (|A_i^T lambda| for a rotating arm, |a_i^T lambda| for a fixed one,
+// max(0, a_i^T lambda) when it pushes only). Per-arm limits only shrink the
+// sets, so the bound holds with them too. Any lambda gives one; the duals of
+// the capped problems near the optimum give tight ones.
+double cap_lower_bound(const WrenchMap& map, const HoverLimits& limits, const Wrench& t, const Vec6& lambda) {
+  if (!lambda.allFinite()) return 0.0;
+  const double lt = lambda.dot(t);
+  if (!(lt > 0)) return 0.0;
+  const DofVector v = map.matrix().transpose() * lambda;
+  const Airframe& af = map.airframe();
+  double s = 0;
+  for (int i = 0; i < af.arm_count(); ++i) {
+    const int o = map.offset(i);
+    if (af.arms[std::size_t(i)].kind == ArmKind::Rotating) s += std::hypot(v(o), v(o + 1));
+    else s += limits.push_only(i) ? std::max(0.0, v(o)) : std::abs(v(o));
+  }
+  return s > 0 ? lt / s : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
 
 HoverResult solve_hover_minmax_fast(const WrenchMap& map, const HoverLimits& limits, const Wrench& target) {
   // Upper bound: the least-squares allocation within the limits.
   HoverResult best;
-  Eigen::Matrix<double, 6, 1> lambda;
+  Vec6 lambda;
   lambda.setConstant(std::numeric_limits<double>::quiet_NaN());
+  const Eigen::Matrix<double, 6, 6> AAt = map.matrix() * map.matrix().transpose();
+  const Vec6 lambda_ls = 2.0 * AAt.ldlt().solve(target);  // dual of the least-norm allocation
   {
     HoverProblem ls(map, limits);
     DofVector w = ls.least_norm(target);
@@ -29,25 +59,38 @@ HoverResult solve_hover_minmax_fast(const WrenchMap& map, const HoverLimits& lim
   }
   int iterations = best.iterations;
   double hi = best.thrust.maxCoeff();
-  // Lower bound: |sum f_i| <= sum |f_i| <= N max |f_i|.
-  double lo = target.head<3>().norm() / double(map.arms());
-  Eigen::Matrix<double, 6, 1> lam_hi = lambda;
+  // Lower bounds: |sum f_i| <= sum |f_i| <= N max |f_i|, and weak duality.
+  double lo = std::max({target.head<3>().norm() / double(map.arms()), cap_lower_bound(map, limits, target, lambda_ls),
+                        cap_lower_bound(map, limits, target, lambda)});
+  lo = std::min(lo, hi);
+  Vec6 lam_hi = lambda;
   DualNewtonOptions opt;
+  opt.messages = false;
+  Vec6 cert;
+  opt.certificate = &cert;
+  // Bisection on [lo, hi]; every decision also tightens the bounds: a
+  // feasible cap gives the allocation's largest thrust (upper) and its dual's
+  // weak-duality bound (lower), an infeasible one its certificate's bound.
   for (int k = 0; k < 200 && hi - lo > 1e-10 * hi; ++k) {
     opt.cap = 0.5 * (lo + hi);
-    Eigen::Matrix<double, 6, 1> lam = lam_hi;
+    Vec6 lam = lam_hi;
+    cert.setConstant(std::numeric_limits<double>::quiet_NaN());
     const HoverResult r = solve_hover_dual_newton(map, limits, target, opt, &lam);
     iterations += r.iterations;
     if (r.ok()) {
       hi = std::min(opt.cap, r.thrust.maxCoeff());
       best = r;
       lam_hi = lam;
+      lo = std::max(lo, cap_lower_bound(map, limits, target, lam));
     } else {
-      lo = opt.cap;  // infeasible, or undecided: conservative (best stays feasible)
+      // Infeasible, or undecided: conservative (best stays feasible).
+      lo = std::max(opt.cap, r.status == HoverStatus::Infeasible ? cap_lower_bound(map, limits, target, cert) : 0.0);
     }
+    lo = std::min(lo, hi);
   }
   best.iterations = iterations;
   best.used_ipopt = false;
+  best.message.clear();
   return best;
 }
 

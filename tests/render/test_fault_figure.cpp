@@ -58,7 +58,7 @@ TEST(FaultFigure, PanelsPerCaseAndInfeasibleCellsWhereTheCaseCannotHover) {
       const bool inf = fc.status[k] == HoverStatus::Infeasible;
       if (inf) {
         EXPECT_TRUE(near(px(c, 0, p.roll_deg, p.pitch_deg), render::kInfeasibleColor)) << fc.label() << " " << k;
-        // (The X2 row interpolates between cells near the islands' edges: not checked pixel by pixel.)
+        // (The X2 row interpolates between cells: its red cells are counted below.)
         // The intact column at the same orientation is feasible: another colour.
         EXPECT_TRUE(near(px(0, 0, p.roll_deg, p.pitch_deg), render::kFeasibleColor)) << k;
         EXPECT_FALSE(near(px(0, 1, p.roll_deg, p.pitch_deg), render::kInfeasibleColor, 40)) << k;
@@ -69,6 +69,15 @@ TEST(FaultFigure, PanelsPerCaseAndInfeasibleCellsWhereTheCaseCannotHover) {
       }
     }
     EXPECT_GT(infeasible_checked, 0) << fc.label();
+    // The X2 row shows red (infeasible) cells for the failure, none for the intact airframe.
+    auto red_in = [&](int col, int row) {
+      int n = 0;
+      for (int y = L.panel_y(row); y < L.panel_y(row) + L.panel; ++y)
+        for (int x = L.panel_x(col); x < L.panel_x(col) + L.panel; ++x) n += near(img.at(x, y), render::kInfeasibleColor);
+      return n;
+    };
+    EXPECT_GT(red_in(c, 1), 0) << fc.label();
+    EXPECT_EQ(red_in(0, 1), 0);
     // The case is named above its column: dark text pixels in the heading band.
     int dark = 0;
     for (int y = 48; y < 68; ++y)
