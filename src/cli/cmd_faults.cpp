@@ -10,6 +10,7 @@
 #include "analysis/fault_maps.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
+#include "cli/hover_limit_args.hpp"
 #include "core/airframe.hpp"
 #include "core/rotation.hpp"
 #include "io/data_paths.hpp"
@@ -20,21 +21,13 @@
 namespace momav::cli {
 namespace {
 
-struct Args {
+struct Args : HoverLimitArgs {
   std::string geometry;
-  std::string grid = "paper";
-  std::string objective = "least-squares";
-  double mass = 0, max_thrust = 0;
   bool file_limits = false;
   int failures = 1;
   bool arm_jam = false;
   bool drag = false;
-  bool unidirectional = false;
-  bool no_margins = false;
-  int polygon_sides = 16;
   int jam_angle_steps = 36;
-  bool json = false;
-  int threads = 0;
   std::string out;  // figure + per-case CSVs; "" = none
   std::string format = "png";
 };
@@ -74,12 +67,8 @@ void run(const Args& a) {
   const OrientationGrid grid = make_grid(a.grid);
   const Airframe af = load_airframe(io::resolve_data_file(a.geometry, "geometries", ".yaml"));
   FaultOptions opt;
-  if (a.objective == "minmax") opt.objective = HoverObjective::MinMax;
-  else if (a.objective != "least-squares")
-    throw InputError("", "--objective", "expected least-squares or minmax, got '" + a.objective + "'");
-  if (a.mass != 0) opt.mass_kg = require_positive(a.mass, "--mass");
-  else if (af.mass_kg) opt.mass_kg = *af.mass_kg;
-  else throw InputError(af.source_file, "--mass", "needed (the file has no mass_kg)");
+  opt.objective = parse_objective(a.objective);
+  opt.mass_kg = mass_from(af, a.mass);
   if (a.max_thrust != 0) opt.max_thrust_N = require_positive(a.max_thrust, "--max-thrust");
   opt.file_limits = a.file_limits;
   if (!a.file_limits && a.max_thrust == 0) {
@@ -184,23 +173,14 @@ void setup(CLI::App& parent) {
   auto args = std::make_shared<Args>();
   CLI::App* c = parent.add_subcommand("faults", "what the airframe can still do with a motor out or an arm jammed");
   c->add_option("geometry", args->geometry, "airframe file (or name in geometries/)")->required();
-  c->add_option("--mass", args->mass, "mass, kg (default: the file's mass_kg)");
-  c->add_option("--max-thrust", args->max_thrust, "per-motor thrust limit, N");
+  add_hover_limit_options(c, *args, false);
   c->add_flag("--file-limits", args->file_limits,
               "per-arm limits from the file (default when neither --max-thrust nor this is given and the file has them)");
   c->add_option("--failures", args->failures, "1: single motor failures; 2: also every double")->capture_default_str();
   c->add_flag("--arm-jam", args->arm_jam, "also every single arm jammed at its worst angle (push-only)");
-  c->add_option("--objective", args->objective, "least-squares | minmax")->capture_default_str();
-  c->add_option("--grid", args->grid, "paper | paper:STEP_DEG | sphere:N")->capture_default_str();
   c->add_flag("--drag", args->drag, "include the propeller drag torque (needs motor constants and spins)");
-  c->add_flag("--unidirectional", args->unidirectional, "fixed-tilt propellers push only (thrust >= 0)");
-  c->add_flag("--no-margins", args->no_margins, "skip the control margins (attainable set)");
-  c->add_option("--polygon-sides", args->polygon_sides, "attainable set: vertices per thrust disk (even, 4..64)")
-      ->capture_default_str();
   c->add_option("--jam-angle-steps", args->jam_angle_steps, "coarse jam-angle sweep steps (then refined)")
       ->capture_default_str();
-  c->add_flag("--json", args->json, "print the result as JSON on stdout");
-  c->add_option("--threads", args->threads, "worker threads (0 = all cores)");
   c->add_option("--out", args->out,
                 "directory for the figure faults_<name>.<format> (feasibility and X2 maps of every case side by side) "
                 "and one CSV per case");

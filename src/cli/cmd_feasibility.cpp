@@ -10,6 +10,7 @@
 #include "analysis/feasibility.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
+#include "cli/hover_limit_args.hpp"
 #include "core/airframe.hpp"
 #include "io/atomic_file.hpp"
 #include "io/data_paths.hpp"
@@ -18,21 +19,12 @@
 namespace momav::cli {
 namespace {
 
-struct Args {
+struct Args : HoverLimitArgs {
   std::string geometry;
-  std::string grid = "paper";
   std::string solver = "auto";
-  std::string objective = "least-squares";
   std::string out = "results";
-  bool unidirectional = false;
-  double max_thrust = 0;
-  double mass = 0;
-  bool json = false;
   bool no_csv = false;
-  bool no_margins = false;
-  int polygon_sides = 16;
   std::string hull = "enumerate";
-  int threads = 0;
 };
 
 nlohmann::json at(const OrientationGrid& g, std::size_t k) {
@@ -46,9 +38,7 @@ void run(const Args& a) {
   if (a.solver == "auto") opt.solver = HoverSolver::Auto;
   else if (a.solver == "ipopt") opt.solver = HoverSolver::Ipopt;
   else throw InputError("", "--solver", "expected auto or ipopt, got '" + a.solver + "'");
-  if (a.objective == "least-squares") opt.objective = HoverObjective::LeastSquares;
-  else if (a.objective == "minmax") opt.objective = HoverObjective::MinMax;
-  else throw InputError("", "--objective", "expected least-squares or minmax, got '" + a.objective + "'");
+  opt.objective = parse_objective(a.objective);
   opt.unidirectional = a.unidirectional;
   opt.margins = !a.no_margins;
   opt.polygon_sides = a.polygon_sides;
@@ -56,9 +46,7 @@ void run(const Args& a) {
   else if (a.hull != "enumerate") throw InputError("", "--hull", "expected enumerate or cgal, got '" + a.hull + "'");
   opt.threads = a.threads;
   const Airframe af = load_airframe(io::resolve_data_file(a.geometry, "geometries", ".yaml"));
-  if (a.mass != 0) opt.mass_kg = require_positive(a.mass, "--mass");
-  else if (af.mass_kg) opt.mass_kg = *af.mass_kg;
-  else throw InputError(af.source_file, "--mass", "needed (the file has no mass_kg)");
+  opt.mass_kg = mass_from(af, a.mass);
   opt.max_thrust_N = require_positive(a.max_thrust, "--max-thrust");
   validate_feasibility_options(af, opt);
   if (!a.no_csv) io::ensure_directory(a.out);
@@ -146,25 +134,14 @@ void setup(CLI::App& parent) {
   CLI::App* c = parent.add_subcommand(
       "feasibility", "can it hover at every orientation within the motor limits, and with what control margin?");
   c->add_option("geometry", args->geometry, "airframe file (or name in geometries/)")->required();
-  c->add_option("--mass", args->mass, "mass, kg (default: the file's mass_kg)");
-  c->add_option("--max-thrust", args->max_thrust, "per-motor thrust limit, N")->required();
-  c->add_flag("--unidirectional", args->unidirectional, "fixed-tilt propellers push only (thrust >= 0)");
-  c->add_option("--grid", args->grid, "paper | paper:STEP_DEG | sphere:N")->capture_default_str();
+  add_hover_limit_options(c, *args, true);
   c->add_option("--solver", args->solver, "auto (closed form / exact dual Newton, Ipopt fallback) | ipopt")
       ->capture_default_str();
-  c->add_option("--objective", args->objective, "least-squares | minmax (allocation reported in the map)")
-      ->capture_default_str();
   c->add_option("--out", args->out, "directory for the CSV map")->capture_default_str();
-  c->add_option("--polygon-sides", args->polygon_sides,
-                "vertices sampled on each rotating arm's thrust disk for the attainable set (even, 4..64)")
-      ->capture_default_str();
   c->add_option("--hull", args->hull,
                  "attainable set: enumerate (exact zonotope facets) | cgal (CGAL exact hull of the thrust-box corners; fixed-tilt arms)")
       ->capture_default_str();
-  c->add_flag("--no-margins", args->no_margins, "skip the control margins (attainable set)");
-  c->add_flag("--json", args->json, "print the summary as JSON on stdout");
   c->add_flag("--no-csv", args->no_csv, "do not write the CSV map");
-  c->add_option("--threads", args->threads, "worker threads (0 = all cores)");
   c->callback([args] { run(*args); });
 }
 
