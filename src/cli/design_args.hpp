@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/worst_case.hpp"
+#include "core/hover_option_names.hpp"
 #include "core/hover_problem.hpp"
 #include "design/airframe_family.hpp"
 #include "design/parameter_sweep.hpp"
@@ -22,11 +23,7 @@ inline WorstMetric parse_worst_metric(const std::string& m) {
 }
 inline const char* metric_name(WorstMetric m) { return m == WorstMetric::X1 ? "X1" : "X2"; }
 
-inline HoverObjective parse_objective(const std::string& o) {
-  if (o == "least-squares") return HoverObjective::LeastSquares;
-  if (o == "minmax") return HoverObjective::MinMax;
-  throw InputError("", "--objective", "expected least-squares or minmax, got '" + o + "'");
-}
+inline HoverObjective parse_objective(const std::string& o) { return parse_hover_objective(o, "--objective"); }
 
 inline design::Symmetry parse_symmetry(const std::string& s) {
   if (s == "none") return design::Symmetry::None;
