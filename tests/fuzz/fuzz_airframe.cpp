@@ -1,5 +1,9 @@
 // Airframe YAML files (core/airframe.hpp, docs/airframe-format.md).
 // fuzz-sources: core/airframe_yaml.cpp core/airframe.cpp core/wrench_map.cpp
+// yaml-cpp costs about 1 us per input byte in this build, so inputs stay within
+// 1 KB: room for every field of the format (the seeds of corpus/<name>/ written
+// for it, compact-* and section.yaml, fit; longer shipped files are cut there).
+// fuzz-args: -max_len=1024
 #include "core/airframe.hpp"
 #include "fuzz_support.hpp"
 

@@ -1,6 +1,10 @@
 // The mocap file (sim/mocap_model.hpp, configs/mocap/optitrack.yaml). Accepted
 // options pass validate().
 // fuzz-sources: sim/mocap_model.cpp
+// yaml-cpp costs about 1 us per input byte in this build, so inputs stay within
+// 1 KB: room for every field of the format (the seeds of corpus/<name>/ written
+// for it, compact-* and section.yaml, fit; longer shipped files are cut there).
+// fuzz-args: -max_len=1024
 #include "fuzz_support.hpp"
 #include "sim/mocap_model.hpp"
 

@@ -1,5 +1,9 @@
 // The `pose_controller:` section of airframe files (flight/pose_controller.hpp).
 // fuzz-sources: flight/pose_controller.cpp
+// yaml-cpp costs about 1 us per input byte in this build, so inputs stay within
+// 1 KB: room for every field of the format (the seeds of corpus/<name>/ written
+// for it, compact-* and section.yaml, fit; longer shipped files are cut there).
+// fuzz-args: -max_len=1024
 #include "flight/pose_controller.hpp"
 #include "fuzz_support.hpp"
 

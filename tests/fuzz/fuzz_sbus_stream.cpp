@@ -4,6 +4,12 @@
 // to bytes that decode to the same frame, and the frames do not depend on how
 // the stream was split (the same bytes fed in one push give the same frames).
 // fuzz-sources: hardware/sbus_decoder.cpp
+// The work is linear in the stream's length (two decoders, every frame checked)
+// and the decoder's state never spans more than one 25-byte frame, so streams
+// stay within 20 frames. With libFuzzer's default (4 KB here) the grown corpus
+// ran at 12,000 executions per CPU-second, below the 16,700/s that 10^7 in
+// 10 minutes needs even on a core of its own.
+// fuzz-args: -max_len=512
 #include <array>
 #include <cstring>
 

@@ -10,6 +10,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   momav::fuzz::expect_value_or_input_error([&] {
     const ThrustStandLog log = parse_thrust_stand_log(momav::fuzz::text(data, size), "fuzz.csv");
     MotorFitOptions opt;
+    // Each step is resampled at 100 Hz, so the work grows with the time a step
+    // spans, not with the input's size: with the default limit (3600 s) a
+    // 130-byte log holding one hour-long step took 0.36 s here. 60 s keeps
+    // the real stand's 34-s steps (../shared/reference/thrust-stand/) and
+    // everything else the same; longer steps take the InputError path.
+    opt.steps.max_step_s = 60.0;
     std::vector<StepAverage> steps = average_steps(log, opt.steps);
     flag_unreliable_steps(steps, opt.reliability);
     fit_motor_model(steps, opt);
