@@ -40,11 +40,12 @@ std::string base64_decode(const std::string& in) {
     return -1;
   };
   std::string out;
-  int bits = 0, acc = 0;
+  int bits = 0;
+  unsigned acc = 0;  // only its low 14 bits matter (a signed int overflowed: UBSan, issue 15)
   for (char c : in) {
     const int v = val(c);
     if (v < 0) continue;
-    acc = (acc << 6) | v;
+    acc = ((acc << 6) | unsigned(v)) & 0x3FFFu;
     bits += 6;
     if (bits >= 8) {
       bits -= 8;
