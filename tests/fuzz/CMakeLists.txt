@@ -24,6 +24,8 @@ if(MOMAV_FUZZ)
     endforeach()
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${src})
   endforeach()
+  # The file loaders beside each parser read through io::read_text_file: always in.
+  list(APPEND fuzz_sources ${MOMAV_SOURCE_DIR}/src/io/text_file.cpp)
   list(REMOVE_DUPLICATES fuzz_sources)
   add_library(momav_fuzz_sources STATIC ${fuzz_sources})
   target_include_directories(momav_fuzz_sources PUBLIC ${MOMAV_SOURCE_DIR}/src)
