@@ -16,6 +16,7 @@
 #include <string>
 #include <thread>
 
+#include "core/airframe.hpp"
 #include "core/hover_problem.hpp"
 #include "core/orientation_grid.hpp"
 #include "io/errors.hpp"
@@ -92,4 +93,19 @@ struct GridArrays {
 };
 // make_grid(spec) through a small cache (the GIL must be held; the copy keeps the grid alive).
 GridArrays grid_arrays(const std::string& spec);
+
+// The fields every map result shares (EfficiencyResult, FeasibilityResult):
+// airframe name and file, grid spec and shape, per-orientation angle arrays.
+template <class Result>
+void set_grid_fields(Result& res, const Airframe& af, const GridArrays& ga) {
+  const OrientationGrid& grid = *ga.grid;
+  res.name = af.name;
+  res.file = af.source_file;
+  res.grid = grid.spec;
+  if (grid.kind == OrientationGrid::Kind::RollPitch) res.rows = grid.rows, res.cols = grid.cols;
+  res.roll_deg = ga.roll;
+  res.pitch_deg = ga.pitch;
+  res.yaw_deg = ga.yaw;
+  res.up = ga.up;
+}
 }  // namespace momav::py_bind

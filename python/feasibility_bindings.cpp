@@ -52,14 +52,7 @@ FeasibilityResult feasibility(const Airframe& af, double max_thrust_N, std::opti
   const FeasibilitySummary s = summarize(map);
 
   FeasibilityResult res;
-  res.name = af.name;
-  res.file = af.source_file;
-  res.grid = grid.spec;
-  if (grid.kind == OrientationGrid::Kind::RollPitch) res.rows = grid.rows, res.cols = grid.cols;
-  res.roll_deg = ga.roll;
-  res.pitch_deg = ga.pitch;
-  res.yaw_deg = ga.yaw;
-  res.up = ga.up;
+  set_grid_fields(res, af, ga);
   const py::ssize_t k = py::ssize_t(map.points.size()), n = af.arm_count();
   res.X1 = new_array({k});
   res.X2 = new_array({k});

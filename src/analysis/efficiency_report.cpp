@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "core/hover_option_names.hpp"
+
 namespace momav {
 
 std::string efficiency_csv_name(const std::string& name, const EfficiencyOptions& opt) {
@@ -28,7 +30,7 @@ nlohmann::json summary_json(const EfficiencySummary& s, const OrientationGrid& g
   j["infeasible"] = s.infeasible;
   j["failed"] = s.failed;
   j["unidirectional"] = opt.unidirectional;
-  j["objective"] = opt.objective == HoverObjective::MinMax ? "minmax" : "least-squares";
+  j["objective"] = hover_objective_name(opt.objective);
   j["max_thrust_N"] = opt.max_thrust_N > 0 ? nlohmann::json(opt.max_thrust_N) : nlohmann::json(nullptr);
   auto metric = [&](const MetricExtremes& e) -> nlohmann::json {
     if (!s.any_feasible()) return nullptr;
