@@ -74,6 +74,7 @@ flight:
     max_rate_rad_s: 0.5      # the relaxed orientation set-point turns at most this fast
     check_period_s: 0.1      # commanded orientation re-checked at 10 Hz
     bisection_steps: 10      # along the geodesic towards the nearest feasible orientation
+    checks_per_tick: 8       # feasibility tests per 4 ms tick at most (scan: 16 ticks, a check: 2)
     land_rate_m_s: 0.3       # no feasible orientation: land (as the link-loss landing)
     touchdown_gap_m: 0.10
     touchdown_speed_m_s: 0.05

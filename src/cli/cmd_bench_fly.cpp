@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <fmt/format.h>
 #include <iostream>
+#include <limits>
 
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
+#include "flight/fault_injection.hpp"
 #include "flight/sim_flight.hpp"
 #include "flight/telemetry_sender.hpp"
 #include "io/errors.hpp"
@@ -20,6 +22,8 @@ struct Args {
   bool json = false;
   std::string telemetry;  // udp://HOST:PORT: measure with the telemetry stream on
   double telemetry_rate_hz = 50;
+  int repeat = 5;  // flights; per tick the least compute time
+  std::vector<std::string> inject;  // motor-out:ARM@T_S | arm-jam:ARM@T_S: measure the failure reaction too
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -38,32 +42,69 @@ void run(const Args& a) {
   o.airframe = a.airframe;
   o.allocator = parse_allocator_kind(a.allocator, "--allocator");
   o.loop.rate_hz = a.rate;
-  SimFlight f(o, sp);
-  std::unique_ptr<TelemetrySender> telemetry;
-  if (!a.telemetry.empty()) {
-    telemetry = std::make_unique<TelemetrySender>(a.telemetry, a.telemetry_rate_hz);
-    f.loop().set_tick_observer(telemetry.get());
+  double first_failure_s = std::numeric_limits<double>::infinity();
+  for (const std::string& text : a.inject) {
+    o.inject.push_back(parse_injected_failure(text, hw::kMomavArms));
+    first_failure_s = std::min(first_failure_s, o.inject.back().at_s);
   }
-  f.run();
-  std::vector<double> us;
-  for (const auto& r : f.log().rows())
-    if (r.state == std::uint8_t(ArmState::Armed)) us.push_back(r.compute_us);
+  // The flight is deterministic: fly it `repeat` times and keep each tick's
+  // least compute time, so a tick the OS preempted (another process on the
+  // core) does not count as the loop's own cost.
+  if (a.repeat < 1 || a.repeat > 100) throw InputError("", "--repeat", "must be from 1 to 100");
+  std::unique_ptr<SimFlight> f;
+  std::unique_ptr<TelemetrySender> telemetry;
+  std::vector<double> us, t_s;
+  for (int rep = 0; rep < a.repeat; ++rep) {
+    f = std::make_unique<SimFlight>(o, sp);
+    if (!a.telemetry.empty()) {
+      telemetry = std::make_unique<TelemetrySender>(a.telemetry, a.telemetry_rate_hz);
+      f->loop().set_tick_observer(telemetry.get());
+    }
+    f->run();
+    std::size_t k = 0;
+    for (const auto& r : f->log().rows()) {
+      if (r.state != std::uint8_t(ArmState::Armed)) continue;
+      if (rep == 0) {
+        us.push_back(r.compute_us), t_s.push_back(r.t_s);
+      } else {
+        if (k >= us.size() || std::abs(t_s[k] - r.t_s) > 1e-9)
+          throw std::runtime_error("the repeated flights differ (not deterministic): use --repeat 1");
+        us[k] = std::min(us[k], double(r.compute_us));
+      }
+      ++k;
+    }
+    if (k != us.size()) throw std::runtime_error("the repeated flights differ (not deterministic): use --repeat 1");
+  }
+  std::vector<double> after;  // ticks from the first injected failure on
+  for (std::size_t k = 0; k < us.size(); ++k)
+    if (t_s[k] >= first_failure_s) after.push_back(us[k]);
   if (us.empty()) throw std::runtime_error("the flight produced no armed ticks");
   const double period_us = 1e6 / a.rate;
   const double p50 = quantile(us, 0.5), p99 = quantile(us, 0.99), mx = *std::max_element(us.begin(), us.end());
   const double free_p99 = 1.0 - p99 / period_us;
-  const bool ok = free_p99 > 0.9;
+  const double after_max = after.empty() ? 0.0 : *std::max_element(after.begin(), after.end());
+  // With failures injected, every tick after the first one must also meet the period.
+  const bool ok = free_p99 > 0.9 && (a.inject.empty() || after_max < period_us);
+  const int checks = a.inject.empty() ? 0 : f->setpoint_relaxation().max_checks_per_step();
   if (a.json) {
     print_json({{"ticks", us.size()},
                 {"trajectory", a.trajectory},
                 {"allocator", a.allocator},
                 {"rate_hz", a.rate},
+                {"repeat", a.repeat},
                 {"compute_us", {{"p50", p50}, {"p99", p99}, {"max", mx}}},
                 {"period_us", period_us},
                 {"free_fraction_p99", free_p99},
                 {"free_fraction_max", 1.0 - mx / period_us},
                 {"pass", ok},
-                {"fault", to_string(f.loop().fault())},
+                {"fault", to_string(f->loop().fault())},
+                {"after_failure", a.inject.empty() ? nlohmann::json(nullptr)
+                                                   : nlohmann::json{{"ticks", after.size()},
+                                                                    {"p99", quantile(after, 0.99)},
+                                                                    {"max", after_max},
+                                                                    {"detected", f->loop().failure_detector().detected_count()},
+                                                                    {"relaxation", to_string(f->setpoint_relaxation().mode())},
+                                                                    {"max_feasibility_tests_per_tick", checks}}},
                 {"telemetry", telemetry ? nlohmann::json{{"url", a.telemetry},
                                                          {"rate_hz", a.telemetry_rate_hz},
                                                          {"sent", telemetry->sent()},
@@ -76,6 +117,12 @@ void run(const Args& a) {
                              a.allocator, us.size(), a.trajectory, p50, p99, mx)
               << fmt::format("{:.0f} Hz period {:.0f} us: {:.1f} % free at p99 ({:.1f} % at max) -> {}\n", a.rate,
                              period_us, 100 * free_p99, 100 * (1.0 - mx / period_us), ok ? "PASS (> 90 %)" : "FAIL");
+    if (!a.inject.empty())
+      std::cout << fmt::format("after the first injected failure ({} ticks, {} detected, reaction {}): p99 {:.1f} us, "
+                               "max {:.1f} us (period {:.0f} us), at most {} feasibility tests per tick\n",
+                               after.size(), f->loop().failure_detector().detected_count(),
+                               to_string(f->setpoint_relaxation().mode()), quantile(after, 0.99), after_max, period_us,
+                               checks);
     if (telemetry)
       std::cout << fmt::format("telemetry to {} at {:g} Hz (flight time): {} sent, {} dropped, {} errors\n", a.telemetry,
                                a.telemetry_rate_hz, telemetry->sent(), telemetry->dropped(), telemetry->errors());
@@ -94,6 +141,13 @@ void setup(CLI::App& parent) {
   c->add_option("--telemetry", a->telemetry, "measure with telemetry datagrams sent to udp://HOST:PORT");
   c->add_option("--telemetry-rate-hz", a->telemetry_rate_hz, "telemetry datagrams per second of flight time")
       ->capture_default_str();
+  c->add_option("--repeat", a->repeat,
+                 "fly the (deterministic) flight this many times and keep each tick's least compute time "
+                 "(filters ticks the OS preempted)")
+      ->capture_default_str();
+  c->add_option("--inject", a->inject,
+                 "inject a failure, motor-out:ARM@T_S or arm-jam:ARM@T_S (repeatable): measures the ticks of the "
+                 "failure reaction too (each must fit in the period)");
   c->callback([a] { run(*a); });
 }
 

@@ -46,6 +46,12 @@ SetpointRelaxationConfig config_from(const YAML::Node& root, const std::string& 
         if (c.bisection_steps < 1 || c.bisection_steps > 60) throw InputError(file, field, "must be from 1 to 60");
         continue;
       }
+      if (key == "checks_per_tick") {
+        c.checks_per_tick = kv.second.as<int>();
+        if (c.checks_per_tick < 1 || c.checks_per_tick > SetpointRelaxation::kSphere)
+          throw InputError(file, field, "must be from 1 to 128");
+        continue;
+      }
       bool known = false;
       for (const auto& [name, ptr] : keys) {
         if (key != name) continue;
@@ -169,6 +175,7 @@ void SetpointRelaxation::on_failures(const ActuatorFailures& f, double now, Flig
   feas_.set_failures(f);
   scanned_ = n_feasible_ = 0;
   ok_.fill(false);
+  check_.active = false;
   // correction_ is kept until the scan is done: as commanded, or as relaxed so far.
   mode_ = RelaxationMode::Scanning;
   char line[FlightLog::kEventChars];
@@ -186,33 +193,64 @@ Eigen::Quaterniond SetpointRelaxation::turn_towards(const Eigen::Quaterniond& fr
   return from.slerp(step / angle, to).normalized();
 }
 
-Eigen::Quaterniond SetpointRelaxation::relax_target(const Eigen::Quaterniond& q_cmd) const {
+void SetpointRelaxation::begin_check(Check& k, const Eigen::Quaterniond& q_cmd) const {
+  k = Check{};
+  k.active = true;
+  k.q_cmd = q_cmd;
   // Body-frame gravity direction of the command (up_b = R^T z).
-  const Eigen::Vector3d up = q_cmd.conjugate() * Eigen::Vector3d::UnitZ();
-  if (feas_.feasible(up)) return q_cmd;
-  // Nearest feasible sphere direction.
-  int best = -1;
-  double best_dot = -2;
-  for (int k = 0; k < kSphere; ++k)
-    if (ok_[std::size_t(k)] && sphere_[std::size_t(k)].dot(up) > best_dot) best_dot = sphere_[std::size_t(k)].dot(up), best = k;
-  if (best < 0) return q_cmd;
-  const Eigen::Vector3d& ref = sphere_[std::size_t(best)];
-  // Body rotation D with D^T up = ref: the tilt q_cmd * D(s), s in [0, 1]
-  // turns the gravity direction along the great circle from up to ref.
-  Eigen::Vector3d axis = ref.cross(up);
-  const double angle = std::atan2(axis.norm(), ref.dot(up));
-  if (axis.norm() < 1e-12) axis = up.unitOrthogonal();
-  axis.normalize();
-  auto up_at = [&](double s) -> Eigen::Vector3d {
-    return Eigen::AngleAxisd(s * angle, axis).toRotationMatrix().transpose() * up;
-  };
-  double lo = 0, hi = 1;  // lo infeasible, hi feasible
-  for (int k = 0; k < c_.bisection_steps; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    if (feas_.feasible(up_at(mid))) hi = mid;
-    else lo = mid;
+  k.up = q_cmd.conjugate() * Eigen::Vector3d::UnitZ();
+}
+
+bool SetpointRelaxation::advance_check(Check& k, int& budget, Eigen::Quaterniond& target) const {
+  if (!k.active) return false;
+  if (!k.bisecting) {
+    if (budget <= 0) return false;
+    --budget;
+    if (feas_.feasible(k.up)) {
+      k.active = false;
+      target = k.q_cmd;
+      return true;
+    }
+    // Nearest feasible sphere direction.
+    int best = -1;
+    double best_dot = -2;
+    for (int i = 0; i < kSphere; ++i)
+      if (ok_[std::size_t(i)] && sphere_[std::size_t(i)].dot(k.up) > best_dot)
+        best_dot = sphere_[std::size_t(i)].dot(k.up), best = i;
+    if (best < 0) {
+      k.active = false;
+      target = k.q_cmd;
+      return true;
+    }
+    const Eigen::Vector3d& ref = sphere_[std::size_t(best)];
+    // Body rotation D with D^T up = ref: the tilt q_cmd * D(s), s in [0, 1]
+    // turns the gravity direction along the great circle from up to ref.
+    Eigen::Vector3d axis = ref.cross(k.up);
+    k.angle = std::atan2(axis.norm(), ref.dot(k.up));
+    if (axis.norm() < 1e-12) axis = k.up.unitOrthogonal();
+    k.axis = axis.normalized();
+    k.lo = 0, k.hi = 1;  // lo infeasible, hi feasible
+    k.bisecting = true;
   }
-  return (q_cmd * Eigen::Quaterniond(Eigen::AngleAxisd(hi * angle, axis))).normalized();
+  for (; k.steps < c_.bisection_steps && budget > 0; ++k.steps, --budget) {
+    const double mid = 0.5 * (k.lo + k.hi);
+    const Eigen::Vector3d up_mid = Eigen::AngleAxisd(mid * k.angle, k.axis).toRotationMatrix().transpose() * k.up;
+    if (feas_.feasible(up_mid)) k.hi = mid;
+    else k.lo = mid;
+  }
+  if (k.steps < c_.bisection_steps) return false;
+  k.active = false;
+  target = (k.q_cmd * Eigen::Quaterniond(Eigen::AngleAxisd(k.hi * k.angle, k.axis))).normalized();
+  return true;
+}
+
+Eigen::Quaterniond SetpointRelaxation::relax_target(const Eigen::Quaterniond& q_cmd) const {
+  Check k;
+  begin_check(k, q_cmd);
+  int budget = 1 << 20;
+  Eigen::Quaterniond target = q_cmd;
+  advance_check(k, budget, target);
+  return target;
 }
 
 void SetpointRelaxation::begin_landing(const Eigen::Vector3d& p, double now, FlightLog& log, const char* why) {
@@ -231,6 +269,7 @@ RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double 
                                         const Eigen::Vector3d& vel, FlightLog& log) {
   RelaxationStep out;
   out.setpoint = cmd;
+  const long checks0 = feas_.checks();
   if (mode_ == RelaxationMode::Off) {
     out_q_ = cmd.orientation;
     return out;
@@ -240,7 +279,7 @@ RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double 
     if (!feas_.fully_actuated()) {
       begin_landing(cmd.position_m, now, log, "the remaining actuators cannot control all six degrees of freedom");
     } else {
-      const int end = std::min(kSphere, scanned_ + kScanPerTick);
+      const int end = std::min(kSphere, scanned_ + c_.checks_per_tick);
       for (; scanned_ < end; ++scanned_)
         if ((ok_[std::size_t(scanned_)] = feas_.feasible(sphere_[std::size_t(scanned_)]))) ++n_feasible_;
       if (scanned_ == kSphere) {
@@ -250,6 +289,7 @@ RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double 
         } else {
           mode_ = RelaxationMode::Relaxing;
           next_check_ = now;
+          check_.active = false;
           std::snprintf(line, sizeof line,
                         "failure reaction: hover feasible at %d of %d orientations checked; orientation set-point "
                         "relaxed where it is not",
@@ -283,10 +323,16 @@ RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double 
     // a body-frame correction; the rate limit applies to the correction only,
     // so the command's own motion (and its angular-velocity feed-forward) is
     // followed as before.
-    if (mode_ == RelaxationMode::Relaxing && now >= next_check_ - 1e-9) {
-      const Eigen::Quaterniond target = relax_target(cmd.orientation);
-      correction_ = (cmd.orientation.conjugate() * target).normalized();
-      next_check_ = now + c_.check_period_s;
+    if (mode_ == RelaxationMode::Relaxing) {
+      // What the scan left of this tick's budget (none in the scan's last tick).
+      int budget = scanned_ == kSphere && feas_.checks() == checks0 ? c_.checks_per_tick : 0;
+      if (!check_.active && now >= next_check_ - 1e-9) {
+        begin_check(check_, cmd.orientation);
+        next_check_ = now + c_.check_period_s;
+      }
+      Eigen::Quaterniond target;
+      if (advance_check(check_, budget, target))
+        correction_ = (check_.q_cmd.conjugate() * target).normalized();
     }
     correction_out_ = turn_towards(correction_out_, correction_, dt);
     out_q_ = (cmd.orientation * correction_out_).normalized();
@@ -299,6 +345,7 @@ RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double 
     out.setpoint.rpy_deg = euler_zyx(out_q_.toRotationMatrix()) * 180.0 / M_PI;
   }
   max_relax_ = std::max(max_relax_, relax);
+  max_checks_per_step_ = std::max(max_checks_per_step_, int(feas_.checks() - checks0));
   return out;
 }
 

@@ -8,16 +8,19 @@
 //    (1 - thrust_reserve) x each motor's max thrust (the file's max_thrust_N,
 //    at most the thrust constant: throttle 1), jammed arms pushing only. The
 //    reserve keeps authority for control.
-//  * after the failure a sphere of 128 gravity directions is checked, 16 per
-//    tick (8 ticks). No feasible direction, or the remaining actuators no
-//    longer span the six wrench directions: **land** (below).
+//  * after the failure a sphere of 128 gravity directions is checked,
+//    checks_per_tick per tick (16 ticks at the default 8). No feasible
+//    direction, or the remaining actuators no longer span the six wrench
+//    directions: **land** (below).
 //  * otherwise the orientation set-point is **relaxed**: every check_period_s
-//    (and in the first tick after the scan) the commanded orientation is
+//    (the first right after the scan) the commanded orientation is
 //    tested; where it is infeasible, the set-point is the orientation on the
 //    geodesic from the commanded one towards the nearest feasible sphere
 //    direction (a pure tilt: yaw kept) closest to the commanded one, found by
 //    bisection on the feasibility test (bisection_steps halvings; the
-//    returned end is always feasible). The flown set-point turns towards that
+//    returned end is always feasible). A check is spread over ticks, at most
+//    checks_per_tick feasibility tests per tick, so no tick does more than
+//    that many tests (the deadline, docs/faults.md). The flown set-point turns towards that
 //    target at most max_rate_rad_s, and back to the commanded orientation at
 //    the same rate once that is feasible again: the flown orientation is the
 //    command times a body-frame tilt, and the rate limit applies to the tilt,
@@ -31,7 +34,7 @@
 //    flight/operator_logic.hpp) disarms and ends the flight. Latched.
 // Numbers: the airframe file's `flight: setpoint_relaxation:` section.
 // No heap allocation after construction (fixed-size types throughout; the
-// per-tick cost is one feasibility test per check and 16 during the scan).
+// per-tick cost is at most checks_per_tick feasibility tests).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
@@ -53,6 +56,7 @@ struct SetpointRelaxationConfig {
   double max_rate_rad_s = 0.5;     // the flown orientation set-point turns at most this fast
   double check_period_s = 0.1;     // re-check of the commanded orientation
   int bisection_steps = 10;        // along the geodesic (1/1024 of the way)
+  int checks_per_tick = 8;         // feasibility tests per control tick at most (scan and checks)
   double land_rate_m_s = 0.3;
   double max_acceleration_m_s2 = 0.5;
   double touchdown_gap_m = 0.10, touchdown_speed_m_s = 0.05, touchdown_hold_s = 0.3;
@@ -99,7 +103,7 @@ struct RelaxationStep {
 
 class SetpointRelaxation {
  public:
-  static constexpr int kSphere = 128, kScanPerTick = 16;
+  static constexpr int kSphere = 128;
   SetpointRelaxation(const Airframe& intact, const SetpointRelaxationConfig& config = {});
 
   // In the tick a new failure was detected (failures: all detected so far).
@@ -119,10 +123,25 @@ class SetpointRelaxation {
   const HoverFeasibility& feasibility() const { return feas_; }
   const SetpointRelaxationConfig& config() const { return c_; }
   // Where hover is infeasible at the commanded up (body frame): the relaxed
-  // up found by the geodesic bisection (for tests; allocation-free).
+  // up found by the geodesic bisection (for tests; allocation-free; the
+  // whole check at once, as the flight does it over ticks).
   Eigen::Quaterniond relax_target(const Eigen::Quaterniond& commanded) const;
+  // Most feasibility tests done in one step() so far.
+  int max_checks_per_step() const { return max_checks_per_step_; }
 
  private:
+  // One check of the commanded orientation, spread over ticks.
+  struct Check {
+    bool active = false, bisecting = false;
+    Eigen::Quaterniond q_cmd = Eigen::Quaterniond::Identity();
+    Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), axis = Eigen::Vector3d::UnitX();
+    double angle = 0, lo = 0, hi = 1;
+    int steps = 0;
+  };
+  void begin_check(Check& k, const Eigen::Quaterniond& commanded) const;
+  // Up to `budget` feasibility tests; true when the check is done (target set).
+  bool advance_check(Check& k, int& budget, Eigen::Quaterniond& target) const;
+
   void begin_landing(const Eigen::Vector3d& position_m, double now_s, FlightLog& log, const char* why);
   Eigen::Quaterniond turn_towards(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to, double dt) const;
 
@@ -136,6 +155,8 @@ class SetpointRelaxation {
   Eigen::Quaterniond correction_ = Eigen::Quaterniond::Identity();  // target body-frame tilt of the command
   Eigen::Quaterniond correction_out_ = Eigen::Quaterniond::Identity();  // flown tilt (rate-limited towards the target)
   double next_check_ = 0;
+  Check check_;
+  int max_checks_per_step_ = 0;
   double max_relax_ = 0;
   long relaxed_ticks_ = 0;
   // Landing.

@@ -63,6 +63,25 @@ TEST(CmdBenchFly, ReportsComputeTimePerTick) {
   EXPECT_LE(j["compute_us"]["p50"].get<double>(), j["compute_us"]["p99"].get<double>());
 }
 
+// With a failure injected: the reaction's ticks are measured on their own;
+// the relaxation's feasibility tests per tick stay within the airframe
+// file's checks_per_tick (8 in momav.yaml).
+TEST(CmdBenchFly, MeasuresTheFailureReaction) {
+  const auto r = run_momav("bench fly --trajectory position-sweep --repeat 2 --inject motor-out:2@3 --json");
+  ASSERT_TRUE(r.status == 0 || r.status == 3) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& a = j["after_failure"];
+  ASSERT_TRUE(a.is_object()) << r.out;
+  EXPECT_EQ(a["detected"].get<int>(), 1);
+  EXPECT_EQ(a["relaxation"], "relaxing");
+  EXPECT_GT(a["ticks"].get<int>(), 0);
+  EXPECT_LT(a["ticks"].get<int>(), j["ticks"].get<int>());
+  EXPECT_GE(a["max_feasibility_tests_per_tick"].get<int>(), 1);
+  EXPECT_LE(a["max_feasibility_tests_per_tick"].get<int>(), 8);
+  EXPECT_EQ(j["repeat"].get<int>(), 2);
+  EXPECT_EQ(run_momav("bench fly --repeat 0").status, 2);
+}
+
 // SIGINT and SIGTERM share the handler; a shell's background job may ignore
 // SIGINT, so the test sends TERM.
 TEST(CmdFly, SigtermSendsThrottleZeroAndExits130) {

@@ -111,7 +111,7 @@ TEST(SetpointRelaxation, RelaxedTargetIsFeasibleAndOnTheBoundary) {
   Setpoint cmd;
   cmd.position_m = Eigen::Vector3d(0, 0, 1);
   // Finish the sphere scan.
-  for (int k = 0; k < 10 && relax.mode() == RelaxationMode::Scanning; ++k)
+  for (int k = 0; k < 200 && relax.mode() == RelaxationMode::Scanning; ++k)
     relax.step(cmd, 0.004 * k, 0.004, cmd.position_m, Eigen::Vector3d::Zero(), log);
   ASSERT_EQ(relax.mode(), RelaxationMode::Relaxing);
   EXPECT_GT(relax.feasible_directions(), 0);
@@ -150,9 +150,56 @@ TEST(SetpointRelaxation, ConfigIsReadAndChecked) {
   for (const char* bad : {"flight: {setpoint_relaxation: {thrust_reserve: 1.0}}",
                           "flight: {setpoint_relaxation: {max_rate_rad_s: -1}}",
                           "flight: {setpoint_relaxation: {bisection_steps: 0}}",
+                          "flight: {setpoint_relaxation: {checks_per_tick: 0}}",
+                          "flight: {setpoint_relaxation: {checks_per_tick: 129}}",
+                          "flight: {setpoint_relaxation: {checks_per_tick: 2.5}}",
                           "flight: {setpoint_relaxation: {enabled: maybe}}",
                           "flight: {setpoint_relaxation: {rate: 1}}", "flight: {setpoint_relaxation: 3}"})
     EXPECT_THROW(parse_setpoint_relaxation_config(bad, "f.yaml"), InputError) << bad;
+}
+
+// The check spread over ticks (checks_per_tick feasibility tests per tick)
+// ends where the whole check done at once does (relax_target), whatever the
+// budget; no tick does more tests than the budget; the scan takes
+// ceil(128 / budget) ticks and a check 1 + bisection_steps tests.
+TEST(SetpointRelaxation, ChecksSpreadOverTicksEndWhereTheWholeCheckDoes) {
+  const Airframe af = load_airframe(test::geometry("momav"));
+  const ActuatorFailures f = motors({0, 1});
+  // An orientation where hover with motors 0 and 1 out is infeasible.
+  HoverFeasibility feas(af, 0.85);
+  feas.set_failures(f);
+  const OrientationGrid grid = make_grid("sphere:80");
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  bool found = false;
+  for (const Orientation& p : grid.points)
+    if (!found && !feas.feasible(p.up_body))
+      q = quaternion_zyx(p.roll_deg * M_PI / 180, p.pitch_deg * M_PI / 180, -0.4), found = true;
+  ASSERT_TRUE(found);
+  Setpoint cmd;
+  cmd.position_m = Eigen::Vector3d(0, 0, 1);
+  cmd.orientation = q;
+  Eigen::Quaterniond reference = Eigen::Quaterniond::Identity();
+  for (int budget : {1, 3, 8, 128}) {
+    SetpointRelaxationConfig c;
+    c.checks_per_tick = budget;
+    SetpointRelaxation relax(af, c);
+    FlightLog log;
+    relax.on_failures(f, 0.0, log);
+    int scan_ticks = 0;
+    RelaxationStep out;
+    const double dt = 0.004;
+    for (int k = 0; k < 2000; ++k) {
+      out = relax.step(cmd, dt * k, dt, cmd.position_m, Eigen::Vector3d::Zero(), log);
+      if (relax.mode() == RelaxationMode::Scanning) scan_ticks = k + 1;
+    }
+    EXPECT_EQ(scan_ticks + 1, (SetpointRelaxation::kSphere + budget - 1) / budget) << budget;
+    EXPECT_LE(relax.max_checks_per_step(), budget);
+    EXPECT_EQ(relax.max_checks_per_step(), budget) << "the scan uses the whole budget";
+    if (budget == 1) reference = relax.relax_target(q);
+    // 8 s at 0.5 rad/s: the flown orientation has reached the check's target.
+    EXPECT_LT(out.setpoint.orientation.angularDistance(reference), 1e-9) << budget;
+    EXPECT_GT(out.setpoint.orientation.angularDistance(q), 1e-3) << budget;
+  }
 }
 
 struct FlightResult {
@@ -170,6 +217,7 @@ struct FlightResult {
   double end_s = 0;
   long allocator_faults = 0;
   double max_compute_us = 0;
+  int max_checks_per_tick = 0, checks_budget = 0;
 };
 
 FlightResult fly(const std::string& airframe, const Eigen::Quaterniond& q, double t_fail, double duration) {
@@ -190,6 +238,8 @@ FlightResult fly(const std::string& airframe, const Eigen::Quaterniond& q, doubl
   r.touched_down = f.setpoint_relaxation().touched_down();
   r.armed_at_end = f.loop().arming().armed();
   r.allocator_faults = f.allocator().stats().faults;
+  r.max_checks_per_tick = f.setpoint_relaxation().max_checks_per_step();
+  r.checks_budget = f.setpoint_relaxation().config().checks_per_tick;
   const auto& rows = f.log().rows();
   r.end_s = rows.back().t_s;
   for (const FlightLogRow& row : rows) {
@@ -242,6 +292,8 @@ TEST(SetpointRelaxation, DoubleMotorFailureRelaxesTheOrientationSetpoint) {
   EXPECT_EQ(r.allocator_faults, 0);
   EXPECT_EQ(r.detections, 2);
   EXPECT_EQ(r.mode, RelaxationMode::Relaxing);
+  EXPECT_GT(r.max_checks_per_tick, 0);
+  EXPECT_LE(r.max_checks_per_tick, r.checks_budget);
   EXPECT_NEAR(r.end_s, 9.0, 0.01);  // flown on to the end
   EXPECT_GT(r.max_relax_deg, 1.0);
   EXPECT_LT(r.max_relax_deg, 90.0);
