@@ -51,6 +51,7 @@ allocator:
   max_fail: 4
 # Pose controller of the flight software (PID gains).
 pose_controller:
+  acceleration_feedforward: true   # m a and J a + w x J w of the set-point (docs/flight.md)
   orientation: {P: 1.80, I: 3.60, D: 0.25, integral_limit_Nm: 0.8}
   position: {P: 100, I: 200, D: 18, integral_limit_N: 10}
 # Landing legs for the simulator's ground contact (sim/ground_contact.hpp).

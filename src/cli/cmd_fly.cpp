@@ -264,6 +264,7 @@ void run_hardware(const Args& a) {
   const AllocatorSettings settings = load_allocator_settings(af_path);
   auto alloc = make_allocator(parse_allocator_kind(a.allocator, "--allocator"), af, settings);
   PoseController pid(load_pose_controller_gains(af_path), *af.mass_kg, af.gravity_m_s2);
+  if (af.inertia_kg_m2) pid.set_inertia(*af.inertia_kg_m2);
   std::unique_ptr<PoseSource> pose;
   if (a.pose == "natnet") {
     NatNetOptions n;

@@ -136,7 +136,8 @@ bool FlightLoop::tick(double now) {
     const double tt = now - t_armed_;
     sp = op_ ? operator_setpoint() : sp_.at(tt);
     if (relax_) sp = relaxed_setpoint(sp, now, dt);
-    PoseTarget target{sp.position_m, sp.orientation, sp.velocity_m_s, sp.angular_velocity_rad_s};
+    PoseTarget target{sp.position_m, sp.orientation, sp.velocity_m_s, sp.angular_velocity_rad_s,
+                      sp.acceleration_m_s2, sp.angular_acceleration_rad_s2};
     const bool polyfit = o_.estimator.kind == EstimatorKind::PolynomialFit;
     const StateEstimate& e = est_.estimate();
     const double z_now = polyfit ? e.position_m.z() : pose_sample_.position_m.z();

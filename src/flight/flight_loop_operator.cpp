@@ -17,7 +17,8 @@ void FlightLoop::operator_tick(double now, double dt, bool fresh) {
   c.min_battery_V = o_.min_battery_V;
   if (!arming_.armed()) {
     const Setpoint pv = op_->preview_setpoint();
-    const PoseTarget t{pv.position_m, pv.orientation, pv.velocity_m_s, pv.angular_velocity_rad_s};
+    const PoseTarget t{pv.position_m, pv.orientation, pv.velocity_m_s, pv.angular_velocity_rad_s,
+                       pv.acceleration_m_s2, pv.angular_acceleration_rad_s2};
     pid_.preview(pose_sample_.position_m, pose_sample_.orientation, t, c.force_N, c.torque_Nm);
   }
   const OperatorStep st =

@@ -14,6 +14,7 @@ void AxisLimiter::step(double target, double vmax, double amax, double dt) {
   if (std::abs(vdes) * dt > std::abs(e)) vdes = e / dt;  // do not step past the target
   const double dv = std::clamp(vdes - v, -amax * dt, amax * dt);
   v += dv;
+  a = dv / dt;
   p += v * dt;
 }
 
@@ -88,6 +89,10 @@ void StickNavigator::reset(const RemoteInput& in) {
   mode_ = Mode::Sticks;
   run_prev_ = in.function(kRcRun) > c_.switch_threshold;
   write_from_limiters();
+  ff_a_.setZero();
+  ff_alpha_.setZero();
+  sp_.acceleration_m_s2.setZero();
+  sp_.angular_acceleration_rad_s2.setZero();
 }
 
 void StickNavigator::begin_landing() {
@@ -97,6 +102,28 @@ void StickNavigator::begin_landing() {
 }
 
 void StickNavigator::update(double dt, const RemoteInput& in) {
+  const Mode before = mode_;
+  const Eigen::Vector3d w0 = sp_.angular_velocity_rad_s;
+  advance(dt, in);
+  // Raw accelerations: the trajectory's own while one runs (and in the tick it
+  // ends); otherwise the limiters' (angular: the change of the world angular
+  // velocity over the step); none in the tick the mode changes otherwise.
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), alpha = Eigen::Vector3d::Zero();
+  if (mode_ == Mode::Trajectory || before == Mode::Trajectory) {
+    a = traj_a_;
+    alpha = traj_alpha_;
+  } else if (mode_ == before && dt > 0) {
+    a = Eigen::Vector3d(pos_[0].a, pos_[1].a, pos_[2].a);
+    alpha = (sp_.angular_velocity_rad_s - w0) / dt;
+  }
+  const double f = c_.feedforward_filter;
+  ff_a_ += f * (a - ff_a_);
+  ff_alpha_ += f * (alpha - ff_alpha_);
+  sp_.acceleration_m_s2 = ff_a_;
+  sp_.angular_acceleration_rad_s2 = ff_alpha_;
+}
+
+void StickNavigator::advance(double dt, const RemoteInput& in) {
   const double vmax = c_.max_velocity_m_s, amax = c_.max_acceleration_m_s2;
   const double wmax = c_.max_angular_velocity_rad_s, almax = c_.max_angular_acceleration_rad_s2;
   if (mode_ == Mode::Landing) {
@@ -126,6 +153,8 @@ void StickNavigator::update(double dt, const RemoteInput& in) {
     sp_.velocity_m_s = t.velocity_m_s;
     sp_.orientation = (traj_q0_ * t.orientation).normalized();
     sp_.angular_velocity_rad_s = traj_q0_ * t.angular_velocity_rad_s;
+    traj_a_ = t.acceleration_m_s2;
+    traj_alpha_ = traj_q0_ * t.angular_acceleration_rad_s2;
     sp_.rpy_deg = euler_zyx(sp_.orientation.toRotationMatrix()) * 180.0 / M_PI;
     if (!run || traj_t_ >= traj_.duration_s()) {
       sync_limiters_to_setpoint();

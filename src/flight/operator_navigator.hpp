@@ -18,10 +18,11 @@ namespace momav {
 
 // Follows a target with |v| <= vmax and |a| <= amax (brakes to stop on it).
 struct AxisLimiter {
-  double p = 0, v = 0;
+  double p = 0, v = 0, a = 0;  // a: the last step's acceleration
   void reset(double p0, double v0 = 0) {
     p = p0;
     v = v0;
+    a = 0;
   }
   void step(double target, double vmax, double amax, double dt);
 };
@@ -37,7 +38,10 @@ class StickNavigator {
   // At arming: the limited set-point starts at the stick targets, at rest.
   void reset(const RemoteInput& in);
   void begin_landing();
-  // Advances the set-point by dt (the remote's inputs as they are now).
+  // Advances the set-point by dt (the remote's inputs as they are now). The
+  // set-point's accelerations (the pose controller's feed-forward) pass the
+  // moving-average filter of navigation.feedforward_filter (0.1: new = old +
+  // 0.1 (raw - old) per update) against jerks, as on the paper's drone.
   void update(double dt, const RemoteInput& in);
 
   const Setpoint& setpoint() const { return sp_; }
@@ -48,6 +52,7 @@ class StickNavigator {
   TrajectoryKind selected(const RemoteInput& in) const;
   void sync_limiters_to_setpoint();
   void write_from_limiters();
+  void advance(double dt, const RemoteInput& in);
 
   const RemoteConfig& c_;
   Mode mode_ = Mode::Sticks;
@@ -58,6 +63,9 @@ class StickNavigator {
   Eigen::Quaterniond traj_q0_ = Eigen::Quaterniond::Identity();
   bool run_prev_ = true;  // a switch already up at arming does not start a trajectory
   Setpoint sp_;
+  // Feed-forward accelerations: the running trajectory's (raw) and the filtered ones.
+  Eigen::Vector3d traj_a_ = Eigen::Vector3d::Zero(), traj_alpha_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ff_a_ = Eigen::Vector3d::Zero(), ff_alpha_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace momav

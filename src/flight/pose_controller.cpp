@@ -60,6 +60,13 @@ PoseControllerGains gains_from(const YAML::Node& root, const std::string& path) 
   read_top("integral_min_height_m", "pose_controller.integral_min_height_m", g.integral_min_height_m);
   read_top("max_force_N", "pose_controller.max_force_N", g.max_force_N);
   read_top("max_torque_Nm", "pose_controller.max_torque_Nm", g.max_torque_Nm);
+  if (const YAML::Node ff = pc["acceleration_feedforward"]) {
+    try {
+      g.acceleration_feedforward = ff.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw InputError(path, "pose_controller.acceleration_feedforward", "expected true or false");
+    }
+  }
   return g;
 }
 
@@ -148,6 +155,10 @@ void PoseController::control(const Eigen::Vector3d& p, const Eigen::Quaterniond&
 
   Eigen::Vector3d f = g_.position.P * ep + g_.position.I * int_p_ + g_.position.D * (t.velocity_m_s - v_);
   M_ = g_.orientation.P * eR + g_.orientation.I * int_R_ + g_.orientation.D * (t.angular_velocity_rad_s - w_);
+  Eigen::Vector3d ff, mf;
+  feedforward(q, t, ff, mf);
+  f += ff;
+  M_ += mf;
   // Wrench set-point limits (without the weight; -Z unlimited, for take-off and landing).
   const double fl = g_.max_force_N, tl = g_.max_torque_Nm;
   limited_ = std::abs(f.x()) > fl || std::abs(f.y()) > fl || f.z() > fl || M_.cwiseAbs().maxCoeff() > tl;
@@ -166,6 +177,24 @@ void PoseController::preview(const Eigen::Vector3d& p, const Eigen::Quaterniond&
   const Eigen::Vector3d eR = rotation_vector(t.orientation * q.conjugate());
   force = g_.position.P * ep + g_.position.I * int_p_ + g_.position.D * (t.velocity_m_s - v_);
   torque = g_.orientation.P * eR + g_.orientation.I * int_R_ + g_.orientation.D * (t.angular_velocity_rad_s - w_);
+  Eigen::Vector3d ff, mf;
+  feedforward(q, t, ff, mf);
+  force += ff;
+  torque += mf;
+}
+
+void PoseController::feedforward(const Eigen::Quaterniond& q, const PoseTarget& t, Eigen::Vector3d& force,
+                                 Eigen::Vector3d& torque) const {
+  force.setZero();
+  torque.setZero();
+  if (!g_.acceleration_feedforward) return;
+  force = m_ * t.acceleration_m_s2;
+  // World-frame inertia at the measured orientation: J_w = R J R^T; Euler's
+  // equation in the world frame: M = J_w a + w x (J_w w).
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  const Eigen::Matrix3d Jw = R * J_.asDiagonal() * R.transpose();
+  const Eigen::Vector3d& w = t.angular_velocity_rad_s;
+  torque = Jw * t.angular_acceleration_rad_s2 + w.cross(Jw * w);
 }
 
 }  // namespace momav

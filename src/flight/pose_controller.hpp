@@ -1,8 +1,13 @@
 #pragma once
 // The flight software's pose PID (momav-airframe.md): world-frame force and
 // torque set-points from position and orientation errors.
-//   F = m g e_z + P e_p + I int(e_p) + D d(e_p)/dt
-//   M = P e_R + I int(e_R) + D (w_sp - w)
+//   F = m g e_z + m a_sp + P e_p + I int(e_p) + D d(e_p)/dt
+//   M = J a_sp,rot + w_sp x (J w_sp) + P e_R + I int(e_R) + D (w_sp - w)
+// The acceleration feed-forward (m a_sp and the rigid-body torque of the
+// set-point's angular acceleration, J the inertia in the world frame at the
+// measured orientation; zero without an inertia, set_inertia) makes a moving
+// set-point followed without the PID having to build up an error first; off
+// with pose_controller.acceleration_feedforward: false.
 // e_p = p_sp - p; e_R = rotation vector of q_sp q^-1 (world frame); the
 // velocity and angular velocity come from differencing successive poses
 // (first-order low-pass, derivative_cutoff_hz). Each axis' integral term is
@@ -31,6 +36,7 @@ struct PoseControllerGains {
   double integral_saturation_s = 4.0;  // 0: no rate limit
   double integral_min_height_m = 0.30;
   double max_force_N = 10.0, max_torque_Nm = 1.5;
+  bool acceleration_feedforward = true;
 };
 
 // Reads `pose_controller:` of an airframe file; absent keys keep the defaults
@@ -44,11 +50,19 @@ struct PoseTarget {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_velocity_rad_s = Eigen::Vector3d::Zero();  // world
+  Eigen::Vector3d acceleration_m_s2 = Eigen::Vector3d::Zero();          // world
+  Eigen::Vector3d angular_acceleration_rad_s2 = Eigen::Vector3d::Zero();  // world
 };
 
 class PoseController {
  public:
   PoseController(const PoseControllerGains& gains, double mass_kg, double gravity_m_s2);
+  // Body-frame principal inertia (the airframe file's inertia_kg_m2) for the
+  // torque feed-forward; without it the torque feed-forward is zero.
+  void set_inertia(const Eigen::Vector3d& diagonal_kg_m2) { J_ = diagonal_kg_m2; }
+  // The feed-forward force and torque (world) of a target at orientation q.
+  void feedforward(const Eigen::Quaterniond& q, const PoseTarget& target, Eigen::Vector3d& force,
+                   Eigen::Vector3d& torque) const;
   void reset();
   // pose measured now; dt = time since the previous call (s).
   void update(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const PoseTarget& target, double dt_s);
@@ -79,6 +93,7 @@ class PoseController {
   bool have_prev_ = false, integral_active_ = true, limited_ = false;
   Eigen::Vector3d p_prev_, v_, w_, int_p_, int_R_, F_, M_;
   Eigen::Quaterniond q_prev_;
+  Eigen::Vector3d J_ = Eigen::Vector3d::Zero();
 };
 
 // Rotation vector (axis * angle, angle in [0, pi]) of a unit quaternion.

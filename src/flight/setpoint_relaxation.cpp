@@ -304,7 +304,9 @@ RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double 
     z_.step(z_.p - 10.0, c_.land_rate_m_s, c_.max_acceleration_m_s2, dt);
     out.setpoint.position_m = Eigen::Vector3d(land_xy_.x(), land_xy_.y(), z_.p);
     out.setpoint.velocity_m_s = Eigen::Vector3d(0, 0, z_.v);
+    out.setpoint.acceleration_m_s2 = Eigen::Vector3d(0, 0, z_.a);
     out.setpoint.angular_velocity_rad_s.setZero();
+    out.setpoint.angular_acceleration_rad_s2.setZero();
     out_q_ = turn_towards(out_q_, quaternion_zyx(0, 0, land_yaw_), dt);
     const bool still = std::abs(vel.z()) < c_.touchdown_speed_m_s;
     const bool gap = pos.z() - z_.p >= c_.touchdown_gap_m;

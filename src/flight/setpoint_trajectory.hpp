@@ -36,6 +36,9 @@ struct Setpoint {
   Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  // roll, pitch, yaw of the set-point (sweep axes)
   Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_velocity_rad_s = Eigen::Vector3d::Zero();  // world frame
+  // Of the set-point itself (feed-forward of the pose controller), world frame.
+  Eigen::Vector3d acceleration_m_s2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_acceleration_rad_s2 = Eigen::Vector3d::Zero();
 };
 
 class SetpointTrajectory {

@@ -84,6 +84,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   link_ = std::make_unique<hw::MomavLink>(plant_->bus(), hw_);
   alloc_ = make_allocator(o.allocator, airframe_, settings);
   pid_ = std::make_unique<PoseController>(gains, *airframe_.mass_kg, airframe_.gravity_m_s2);
+  if (airframe_.inertia_kg_m2) pid_->set_inertia(*airframe_.inertia_kg_m2);
   pose_ = std::make_unique<SimPoseSource>(*plant_, o.pose);
   FlightLoopOptions lo = o.loop;
   lo.auto_arm = !o.radio;

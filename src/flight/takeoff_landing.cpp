@@ -50,12 +50,16 @@ Setpoint TakeoffLandingSetpoints::along(const Move& m, double t) const {
   Setpoint s;
   const double x = m.T > 0 ? std::clamp((t - m.t0) / m.T, 0.0, 1.0) : 1.0;
   const double u = 0.5 * (1 - std::cos(M_PI * x));
-  const double du = (m.T > 0 && x > 0 && x < 1) ? 0.5 * M_PI / m.T * std::sin(M_PI * x) : 0.0;
+  const bool inside = m.T > 0 && x > 0 && x < 1;
+  const double du = inside ? 0.5 * M_PI / m.T * std::sin(M_PI * x) : 0.0;
+  const double ddu = inside ? 0.5 * M_PI * M_PI / (m.T * m.T) * std::cos(M_PI * x) : 0.0;
   s.position_m = m.p0 + u * (m.p1 - m.p0);
   s.velocity_m_s = du * (m.p1 - m.p0);
+  s.acceleration_m_s2 = ddu * (m.p1 - m.p0);
   s.orientation = m.q0.slerp(u, m.q1);
   const Eigen::AngleAxisd aa(m.q1 * m.q0.conjugate());
   s.angular_velocity_rad_s = du * aa.angle() * aa.axis();
+  s.angular_acceleration_rad_s2 = ddu * aa.angle() * aa.axis();
   s.rpy_deg = euler_zyx(s.orientation.toRotationMatrix()) * 180.0 / M_PI;
   return s;
 }
