@@ -161,8 +161,11 @@ TEST(AccelerationFeedforward, NavigatorAccelerationsFollowItsVelocitiesThroughTh
     EXPECT_GT(raw_a, 0.4);
     EXPECT_LE(max_a, c.max_acceleration_m_s2 + 1e-9) << factor;
     EXPECT_LE(max_alpha, c.max_angular_acceleration_rad_s2 + 1e-6) << factor;
-    if (factor < 1) EXPECT_LT(max_jump, 0.2 * c.max_acceleration_m_s2);
-    else EXPECT_GT(max_jump, 0.5 * c.max_acceleration_m_s2);  // bang-bang: jumps by the full limit
+    if (factor < 1) {
+      EXPECT_LT(max_jump, 0.2 * c.max_acceleration_m_s2);
+    } else {
+      EXPECT_GT(max_jump, 0.5 * c.max_acceleration_m_s2);  // bang-bang: jumps by the full limit
+    }
   }
 }
 

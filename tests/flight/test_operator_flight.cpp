@@ -227,7 +227,9 @@ TEST(OperatorFlight, LinkLossCutSendsThrottleZeroWithinOnePeriodOfTheTimeout) {
   const double deadline = last_frame + fl.rc.link_timeout_s;
   double first_zero = -1;
   for (const auto& [t, sum] : wire) {
-    if (t > 4.0 && t < deadline - 1e-9) EXPECT_GT(sum, 0.5) << t;  // flying until the time-out
+    if (t > 4.0 && t < deadline - 1e-9) {
+      EXPECT_GT(sum, 0.5) << t;  // flying until the time-out
+    }
     if (first_zero < 0 && t > 4.0 && sum == 0.0) first_zero = t;
   }
   ASSERT_GE(first_zero, 0);

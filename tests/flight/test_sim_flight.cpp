@@ -87,7 +87,9 @@ TEST(SimPoseSource, LatencyDelaysByWholeTicksAndNoiseHasItsSigma) {
   for (int k = 0; k < 10; ++k) {
     z.push_back(plant.state().position_m.z());
     ASSERT_TRUE(delayed.poll(s));
-    if (k >= 3) EXPECT_DOUBLE_EQ(s.position_m.z(), z[std::size_t(k - 3)]) << k;
+    if (k >= 3) {
+      EXPECT_DOUBLE_EQ(s.position_m.z(), z[std::size_t(k - 3)]) << k;
+    }
     plant.advance(0.004);  // free fall: z changes every tick
   }
   SimPoseOptions n;
