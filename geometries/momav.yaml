@@ -9,6 +9,7 @@ motor:
   thrust_constant_N: 13.0    # mu: thrust at full throttle (linear model f = mu u n)
   torque_constant_Nm: 0.18   # tau: drag torque at full throttle (m = tau s u n)
   max_thrust_N: 13.0
+  model: tmotor_f100_8331    # its thrust-stand fit (configs/motors/): what momav fly --sim simulates
 arms:
   - position_m: [0.1543, 0.0000, 0.1091]
     rotation_axis: [0.816496, 0.000000, 0.577352]

@@ -149,7 +149,7 @@ nlohmann::json detected_failures_json(const FailureDetector& det, const std::vec
 }
 
 int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s, const FlightOutcome& outcome,
-           const nlohmann::json* failures = nullptr) {
+           const nlohmann::json* failures = nullptr, const nlohmann::json* simulation = nullptr) {
   std::string path;
   if (!a.no_log) {
     const auto parent = std::filesystem::path(a.log).parent_path();
@@ -161,6 +161,7 @@ int finish(const Args& a, const FlightLog& log, Fault fault, double wall_s, cons
   j["wall_time_s"] = wall_s;
   j.update(outcome_json(outcome));
   if (failures) j["detected_failures"] = *failures;
+  if (simulation) j["simulation"] = *simulation;
   if (a.json) {
     print_json(j);
   } else {
@@ -196,9 +197,17 @@ void run_sim(const Args& a) {
   o.loop.stale_pose_s = a.stale_pose_ms * 1e-3;
   o.fast = a.fast;
   o.max_duration_s = a.duration;
-  o.plant.motor_file = a.motor;
+  // The simulated drone as the real one is by default: its motors as the
+  // thrust stand measured them (the airframe file's motor.model) while the
+  // allocator keeps its linear constants, and OptiTrack-like motion capture.
+  // `--motor linear` / `--mocap ideal`: the idealised simulation.
+  const Airframe af = load_airframe(io::resolve_data_file(a.airframe, "geometries", ".yaml"));
+  o.plant.motor_file = a.motor == "linear" ? "" : !a.motor.empty() ? a.motor : af.motor.model;
+  const std::string mocap_file = a.mocap == "ideal" ? "" : !a.mocap.empty() ? a.mocap : "optitrack";
+  const nlohmann::json simulation = {{"motor_model", o.plant.motor_file.empty() ? "linear" : o.plant.motor_file},
+                                     {"mocap", mocap_file.empty() ? "ideal" : mocap_file}};
   o.use_mocap = true;
-  o.mocap = mocap_options_from_cli(a.mocap, {
+  o.mocap = mocap_options_from_cli(mocap_file, {
       {"--mocap-rate-hz", a.was_given("--mocap-rate-hz"), a.mocap_rate_hz},
       {"--pose-latency-ms", a.was_given("--pose-latency-ms"), a.pose_latency_ms},
       {"--pose-jitter-ms", a.was_given("--pose-jitter-ms"), a.pose_jitter_ms},
@@ -234,7 +243,7 @@ void run_sim(const Args& a) {
   f.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const nlohmann::json failures = detected_failures_json(f.loop().failure_detector(), f.injected());
-  set_exit_status(finish(a, f.log(), f.loop().fault(), wall, f.outcome(), &failures));
+  set_exit_status(finish(a, f.log(), f.loop().fault(), wall, f.outcome(), &failures, &simulation));
 }
 
 // Reads "arm" / "disarm" lines from stdin without blocking.
@@ -256,6 +265,7 @@ void run_hardware(const Args& a) {
                         "--pose-drop-fraction", "--pose-occlusion-ms", "--seed"})
     if (a.was_given(f)) throw InputError("", f, "simulation only (with --sim)");
   if (!a.mocap.empty()) throw InputError("", "--mocap", "simulation only (with --sim)");
+  if (!a.motor.empty()) throw InputError("", "--motor", "simulation only (with --sim)");
   const std::string af_path = io::resolve_data_file(a.airframe, "geometries", ".yaml");
   const Airframe af = load_airframe(af_path);
   if (!af.mass_kg) throw InputError(af_path, "mass_kg", "missing (needed to fly)");
@@ -369,8 +379,9 @@ void setup(CLI::App& parent) {
   c->add_option("--rest", a->rest, "hold at the start and end of a paper trajectory, s")->capture_default_str();
   c->add_option("--allocator", a->allocator, "sqp | pinv")->capture_default_str();
   c->add_option("--motor", a->motor,
-                "simulation: fitted motor model (configs/motors/NAME.yaml) for the simulated motors; "
-                "default the airframe's linear constants");
+                "simulation: fitted motor model (configs/motors/NAME.yaml) for the simulated motors (the allocator "
+                "keeps the airframe's linear constants); default the airframe file's motor.model, else linear; "
+                "'linear': the linear constants");
   a->given["--pose-latency-ms"] =
       c->add_option("--pose-latency-ms", a->pose_latency_ms, "simulation: motion-capture latency, ms (any value)");
   a->given["--pose-noise-mm"] =
@@ -386,7 +397,9 @@ void setup(CLI::App& parent) {
   a->given["--pose-jitter-ms"] =
       c->add_option("--pose-jitter-ms", a->pose_jitter_ms, "simulation: sigma of the frames' arrival jitter, ms");
   a->given["--seed"] = c->add_option("--seed", a->seed, "simulation: seed of every random draw (default 1)");
-  c->add_option("--mocap", a->mocap, "simulation: motion-capture file (e.g. configs/mocap/optitrack.yaml); flags override it");
+  c->add_option("--mocap", a->mocap,
+                "simulation: motion-capture file (default configs/mocap/optitrack.yaml; 'ideal': no latency, "
+                "noise, drift or drops, 240 Hz); the flags below override it");
   c->add_option("--estimator", a->estimator, "velocity estimation: polyfit (order 2, 24 frames) | difference")
       ->capture_default_str();
   c->add_option("--inject", a->inject,

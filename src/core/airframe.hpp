@@ -42,6 +42,10 @@ struct Arm {
 struct MotorConstants {
   double thrust_constant_N = std::numeric_limits<double>::quiet_NaN();   // mu: thrust at throttle 1
   double torque_constant_Nm = std::numeric_limits<double>::quiet_NaN();  // tau: drag torque at throttle 1
+  // Optional: the fitted motor model of the real motors (a motor-model file
+  // name, configs/motors/NAME.yaml, or path; momav motor fit): what
+  // `momav fly --sim` simulates by default. Empty: none known.
+  std::string model;
   bool has_thrust() const { return thrust_constant_N == thrust_constant_N; }
   bool has_torque() const { return torque_constant_Nm == torque_constant_Nm; }
 };

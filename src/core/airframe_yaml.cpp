@@ -162,6 +162,11 @@ Airframe parse_airframe(const std::string& text, const std::string& origin) {
     if (m["thrust_constant_N"]) a.motor.thrust_constant_N = read_positive(c, m["thrust_constant_N"], "motor.thrust_constant_N");
     if (m["torque_constant_Nm"]) a.motor.torque_constant_Nm = read_number(c, m["torque_constant_Nm"], "motor.torque_constant_Nm");
     if (m["max_thrust_N"]) default_max = read_positive(c, m["max_thrust_N"], "motor.max_thrust_N");
+    if (const YAML::Node model = m["model"]) {
+      if (!model.IsScalar() || model.Scalar().empty())
+        throw InputError(origin, "motor.model", "expected the name or path of a motor-model file");
+      a.motor.model = model.Scalar();
+    }
     if (a.motor.has_torque() && !a.motor.has_thrust())
       throw InputError(origin, "motor.thrust_constant_N", "missing (needed with torque_constant_Nm)");
   }

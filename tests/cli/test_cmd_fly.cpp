@@ -25,6 +25,42 @@ TEST(CmdFly, SimulatedFlightPrintsTheJsonContract) {
   EXPECT_EQ(header.rfind("t_s,state", 0), 0u);
 }
 
+// The simulated drone is by default the real one as measured: its motors as
+// the thrust stand fitted them (momav.yaml's motor.model) and OptiTrack-like
+// motion capture; `--motor linear --mocap ideal` is the idealised one, whose
+// hover (no sensor noise, the allocator's own motor model) is quieter.
+TEST(CmdFly, SimulationDefaultsAreTheMeasuredMotorsAndRealisticMotionCapture) {
+  const auto real = run_momav("fly --sim --fast --trajectory hold --rest 3 --json --no-log");
+  ASSERT_EQ(real.status, 0) << real.err;
+  const auto j = nlohmann::json::parse(real.out);
+  EXPECT_EQ(j["simulation"]["motor_model"], "tmotor_f100_8331");
+  EXPECT_EQ(j["simulation"]["mocap"], "optitrack");
+  const auto ideal = run_momav("fly --sim --fast --trajectory hold --rest 3 --motor linear --mocap ideal --json --no-log");
+  ASSERT_EQ(ideal.status, 0) << ideal.err;
+  const auto k = nlohmann::json::parse(ideal.out);
+  EXPECT_EQ(k["simulation"]["motor_model"], "linear");
+  EXPECT_EQ(k["simulation"]["mocap"], "ideal");
+  EXPECT_LT(k["orientation_error_deg"]["sigma"].get<double>(), j["orientation_error_deg"]["sigma"].get<double>());
+  // Not for the real drone.
+  const auto hw = run_momav("fly --bus /dev/null --motor linear --no-log");
+  EXPECT_EQ(hw.status, 2);
+  EXPECT_NE(hw.err.find("--motor"), std::string::npos) << hw.err;
+  // A bad motor.model in the airframe file names the field.
+  const std::string dir = momav::test::temp_dir("cmdfly_model");
+  {
+    std::ifstream in(momav::test::geometry("momav"));
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::string key = "model: tmotor_f100_8331";
+    const auto at = text.find(key);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, key.size(), "model: [1, 2]");
+    std::ofstream(dir + "/af.yaml") << text;
+  }
+  const auto bad = run_momav("fly --sim --fast --trajectory hold --airframe " + dir + "/af.yaml --no-log");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("motor.model"), std::string::npos) << bad.err;
+}
+
 TEST(CmdFly, BadInputIsExitTwoWithOneClearLine) {
   auto r = run_momav("fly --bus /dev/null --no-log");
   EXPECT_EQ(r.status, 2);
