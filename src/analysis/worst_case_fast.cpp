@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "core/rotation.hpp"
@@ -223,6 +224,18 @@ struct MinmaxDual {
   }
 };
 
+// Runs the n independent pieces f(i, &out[i * width]) through opt.split, or in order here.
+void run_pieces(const FastWorstCaseOptions& opt, int n, int width, const std::function<void(int, double*)>& f,
+                std::vector<double>& out) {
+  out.assign(std::size_t(std::max(0, n)) * std::size_t(width), 0.0);
+  if (n <= 0) return;
+  if (opt.split) {
+    (*opt.split)(n, width, f, out);
+  } else {
+    for (int i = 0; i < n; ++i) f(i, &out[std::size_t(i) * std::size_t(width)]);
+  }
+}
+
 WorstCaseResult minmax_worst_X2(const WrenchMap& map, const FastWorstCaseOptions& opt) {
   const MinmaxDual dual(map);
   const double N = map.arms();
@@ -230,29 +243,43 @@ WorstCaseResult minmax_worst_X2(const WrenchMap& map, const FastWorstCaseOptions
   // phi(v) = min_mu h(v, mu) is a norm (convex), but its minimum over the sphere can
   // sit in a narrow dip that a design search will find and exploit if the seeds
   // miss it: a dense seed set (about 5 degrees apart), then Nelder-Mead.
+  // Seeds and polish starts are independent pieces (opt.split), combined in
+  // index order (the first of equal minima wins, as in one sequential pass).
   const int n = opt.seeds > 0 ? opt.seeds : 1600;  // h(-v,-mu) = h(v,mu): the upper half is enough
+  std::vector<double> out;
+  run_pieces(opt, n / 2, 1, [&](int k, double* o) {
+    Vec3 mu = Vec3::Zero();
+    o[0] = dual.solve(fibonacci(k, n), mu);
+  }, out);
   std::vector<std::pair<double, Vec3>> seeds;
-  std::vector<Vec3> seed_mu;
   double best = std::numeric_limits<double>::infinity();
-  Vec3 best_v = Vec3::UnitZ(), best_mu = Vec3::Zero();
+  Vec3 best_v = Vec3::UnitZ();
   for (int k = 0; k < n / 2; ++k) {
     const Vec3 v = fibonacci(k, n);
-    Vec3 mu = Vec3::Zero();
-    const double h = dual.solve(v, mu);
-    ++r.evaluations;
-    seeds.emplace_back(h, v);
-    if (h < best) best = h, best_v = v, best_mu = mu;
+    seeds.emplace_back(out[k], v);
+    if (out[k] < best) best = out[k], best_v = v;
   }
+  r.evaluations = n / 2;
   r.grid_min = best / N;
-  for (const Vec3& start : distinct_best(seeds, std::max(opt.polish_starts, 8), true, 8.0)) {
-    Vec3 mu = Vec3::Zero();
+  const std::vector<Vec3> starts = distinct_best(seeds, std::max(opt.polish_starts, 8), true, 8.0);
+  // Per start: best h, its v, evaluations.
+  run_pieces(opt, int(starts.size()), 5, [&](int j, double* o) {
+    Vec3 mu = Vec3::Zero(), bv = starts[j];
+    double b = std::numeric_limits<double>::infinity();
+    long count = 0;
     auto f = [&](const Vec3& v) {
-      ++r.evaluations;
+      ++count;
       const double h = dual.solve(v, mu);
-      if (h < best) best = h, best_v = v, best_mu = mu;
+      if (h < b) b = h, bv = v;
       return h;
     };
-    chart_polish(f, start, opt.polish_evaluations);
+    chart_polish(f, starts[j], opt.polish_evaluations);
+    o[0] = b, o[1] = bv.x(), o[2] = bv.y(), o[3] = bv.z(), o[4] = double(count);
+  }, out);
+  for (std::size_t j = 0; j < starts.size(); ++j) {
+    const double* o = &out[5 * j];
+    if (o[0] < best) best = o[0], best_v = Vec3(o[1], o[2], o[3]);
+    r.evaluations += long(o[4]);
   }
   r.min = best / N;
   r.up_body = best_v.normalized();
@@ -265,41 +292,73 @@ WorstCaseResult seeded_search(const Airframe& af, const WrenchMap& map, const Fa
   limits.unidirectional = opt.unidirectional;
   const HoverProblem problem(map, limits, opt.objective);
   const double sign = opt.maximize ? -1.0 : 1.0;
-  WorstCaseResult r;
-  bool have = false;
-  auto f = [&](const Vec3& u) {
+  // The metric at u, 0 where there is no allocation (cannot hover here: the worst case).
+  auto value = [&](const Vec3& u, bool& failed) {
     if (io::interrupted()) throw nlopt::forced_stop();
-    ++r.evaluations;
     const HoverResult h = problem.solve(problem.hover_wrench(u, 1.0), HoverSolver::Auto);
-    double v = 0;  // no allocation: cannot hover here (the worst case)
-    if (h.ok()) {
-      const EfficiencyMetrics m = efficiency_metrics(h.thrust, 1.0);
-      v = opt.metric == WorstMetric::X1 ? m.X1 : m.X2;
-    } else {
-      ++r.failures;
-    }
-    if (!have || sign * v < sign * r.min) have = true, r.min = v, r.up_body = u;
-    return sign * v;
+    failed = !h.ok();
+    if (failed) return 0.0;
+    const EfficiencyMetrics m = efficiency_metrics(h.thrust, 1.0);
+    return opt.metric == WorstMetric::X1 ? m.X1 : m.X2;
   };
+  WorstCaseResult r;
   const bool expensive = opt.objective == HoverObjective::MinMax;
   const int n = opt.seeds > 0 ? opt.seeds : (expensive ? 120 : 400);
+  // Seeds and polish starts are independent pieces (opt.split), combined in
+  // index order: the first of equal extremes wins, as in one sequential pass.
+  std::vector<double> out;
+  try {
+    run_pieces(opt, n, 2, [&](int k, double* o) {
+      bool failed = false;
+      o[0] = value(fibonacci(k, n), failed);
+      o[1] = failed ? 1 : 0;
+    }, out);
+  } catch (const nlopt::forced_stop&) {
+    io::throw_if_interrupted();
+    throw;
+  }
   std::vector<std::pair<double, Vec3>> seeds;
   seeds.reserve(n);
   for (int k = 0; k < n; ++k) {
     const Vec3 u = fibonacci(k, n);
-    seeds.emplace_back(f(u), u);
+    const double v = out[2 * k];
+    if (k == 0 || sign * v < sign * r.min) r.min = v, r.up_body = u;
+    r.failures += long(out[2 * k + 1]);
+    seeds.emplace_back(sign * v, u);
   }
-  io::throw_if_interrupted();
+  r.evaluations = n;
   r.grid_min = r.min;
   // Where the seeds already found "cannot hover" (value 0) nothing is lower.
   if (!(r.min == 0 && !opt.maximize)) {
     const bool even = !opt.unidirectional;  // without bounds X(u) = X(-u)
-    for (const Vec3& start : distinct_best(seeds, opt.polish_starts, even, 8.0)) {
+    const std::vector<Vec3> starts = distinct_best(seeds, opt.polish_starts, even, 8.0);
+    // Per start: found anything, best value, its u, evaluations, failures.
+    run_pieces(opt, int(starts.size()), 7, [&](int j, double* o) {
+      bool have = false;
+      double b = 0;
+      Vec3 bu = starts[j];
+      long count = 0, failures = 0;
+      auto f = [&](const Vec3& u) {
+        ++count;
+        bool failed = false;
+        const double v = value(u, failed);
+        failures += failed;
+        if (!have || sign * v < sign * b) have = true, b = v, bu = u;
+        return sign * v;
+      };
       try {
-        chart_polish(f, start, expensive ? opt.polish_evaluations / 3 : opt.polish_evaluations);
+        chart_polish(f, starts[j], expensive ? opt.polish_evaluations / 3 : opt.polish_evaluations);
       } catch (const nlopt::forced_stop&) {
       }
       io::throw_if_interrupted();
+      o[0] = have ? 1 : 0, o[1] = b, o[2] = bu.x(), o[3] = bu.y(), o[4] = bu.z();
+      o[5] = double(count), o[6] = double(failures);
+    }, out);
+    for (std::size_t j = 0; j < starts.size(); ++j) {
+      const double* o = &out[7 * j];
+      if (o[0] > 0.5 && sign * o[1] < sign * r.min) r.min = o[1], r.up_body = Vec3(o[2], o[3], o[4]);
+      r.evaluations += long(o[5]);
+      r.failures += long(o[6]);
     }
   }
   return r;
@@ -310,6 +369,11 @@ bool unbounded(const Airframe& af, const FastWorstCaseOptions& opt) {
 }
 
 }  // namespace
+
+bool fast_worst_case_splits(const FastWorstCaseOptions& opt) {
+  const std::string m = fast_worst_case_method(opt);
+  return m == "minmax-dual" || m == "seeded-search";
+}
 
 const char* fast_worst_case_method(const FastWorstCaseOptions& opt) {
   if (opt.maximize || opt.unidirectional) return "seeded-search";

@@ -23,6 +23,8 @@
 // Orientations with no allocation (e.g. unidirectional) count as metric 0:
 // the airframe cannot hover there, which is the worst case.
 #include <Eigen/Core>
+#include <functional>
+#include <vector>
 
 #include "analysis/worst_case.hpp"
 #include "core/airframe.hpp"
@@ -30,6 +32,16 @@
 #include "core/wrench_map.hpp"
 
 namespace momav {
+
+// How the independent pieces of one worst-case search (the seeds, the polish
+// starts) are run: split(n, width, f, out) must call f(i, &out[i * width])
+// for every i in [0, n) on some worker and leave every worker with all of
+// `out` (zero on entry; e.g. each worker fills its share, then a sum over
+// workers). The result does not depend on the split: pieces are combined in
+// index order. Used by the design search to spread one candidate over MPI
+// ranks and threads (design/design_search.cpp).
+using WorstCaseSplit =
+    std::function<void(int n, int width, const std::function<void(int, double*)>& f, std::vector<double>& out)>;
 
 struct FastWorstCaseOptions {
   WorstMetric metric = WorstMetric::X2;
@@ -41,7 +53,14 @@ struct FastWorstCaseOptions {
   int polish_evaluations = 300;
   // Maximum instead of minimum ("best orientation"), by the seeded search.
   bool maximize = false;
+  // nullptr: one piece after the other in this thread. Only the seeded
+  // methods split ("minmax-dual", "seeded-search": fast_worst_case_splits).
+  const WorstCaseSplit* split = nullptr;
 };
+
+// True when fast_worst_case spreads its work through opt.split (the methods
+// whose seeds and polish starts are independent pieces worth spreading).
+bool fast_worst_case_splits(const FastWorstCaseOptions& opt);
 
 // The method fast_worst_case uses for these options (for reports):
 // "closed-form", "sphere-ascent", "minmax-dual" or "seeded-search".

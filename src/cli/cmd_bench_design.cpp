@@ -163,6 +163,8 @@ void run(const Args& a) {
                   {"rank_cpu_s_np", j2["timing"]["rank_cpu_s"]},
                   {"rank_work_s_np", w2},
                   {"balance", balance},
+                  {"cooperative_local", j2["timing"].value("cooperative_local", false)},
+                  {"dynamic_ranks", j2["timing"].value("dynamic_ranks", false)},
                   {"cpu_speedup", cpu1 / std::max(1e-12, cpu2max)}};
       j["targets"]["mpi_speedup_ge_1_7"] = s1 / s2 >= 1.7;
       if (!a.json)

@@ -163,7 +163,10 @@ void run(const Args& a) {
                   {"local_s", r.local_s},
                   {"verify_s", r.verify_s},
                   {"rank_cpu_s", r.rank_cpu_s},
-                  {"rank_work_s", r.rank_work_s}}},
+                  {"rank_work_s", r.rank_work_s},
+                  {"cooperative_local", r.cooperative_local},
+                  {"cooperative_verify", r.cooperative_verify},
+                  {"dynamic_ranks", r.dynamic_ranks}}},
                 {"history", hist_path},
                 {"figure", figure.empty() ? nlohmann::json(nullptr) : nlohmann::json(figure)}});
     return;

@@ -62,7 +62,7 @@ Airframe design_airframe(const FamilySpec& spec, const std::vector<double>& valu
 }
 
 CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt,
-                                  WorstCaseResult* worst, bool verify) {
+                                  WorstCaseResult* worst, bool verify, const WorstCaseSplit* split) {
   CandidateValue c;
   const Airframe raw = family_airframe_unchecked(spec, values);
   const double L = std::max(1e-12, values[spec.index("arm_length_m")]);
@@ -90,6 +90,7 @@ CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<doub
     o.metric = opt.metric;
     o.objective = opt.objective;
     o.unidirectional = opt.unidirectional;
+    o.split = split;
     if (verify) {
       o.seeds = 8 * (o.objective == HoverObjective::MinMax && o.metric == WorstMetric::X2 ? 1600 : 800);
       o.polish_starts = 16;
@@ -157,6 +158,25 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
   const long per_start = std::max<long>(2, (total - M) / S);
   res.samples = M;
   res.starts = S;
+  // Workers of all ranks (summed: every rank must take the same decisions below).
+  std::vector<double> workers{double(res.threads)};
+  ranks.sum(workers);
+  const int W = int(workers[0] + 0.5);
+  FastWorstCaseOptions probe;
+  probe.metric = opt.metric;
+  probe.objective = opt.objective;
+  probe.unidirectional = opt.unidirectional && opt.arm_type == ArmKind::Fixed;
+  const bool splittable = fast_worst_case_splits(probe);
+  // Fewer than 4 items per worker: spread each candidate instead (design_search.hpp).
+  auto cooperative = [&](int items) { return splittable && W > 1 && items < 4 * W; };
+  // One candidate's pieces, handed out dynamically over ranks and threads
+  // (about 16 chunks per worker), summed.
+  const WorstCaseSplit team = [&](int n, int width, const std::function<void(int, double*)>& f,
+                                  std::vector<double>& out) {
+    ranks.dynamic_for(n, res.threads, std::max(1, n / (16 * W)),
+                      [&](int i) { f(i, &out[std::size_t(i) * std::size_t(width)]); });
+    ranks.sum(out);
+  };
   io::Progress progress("design", std::size_t(M + S * per_start), opt.progress && ranks.root());
 
   // 1. Global sample.
@@ -173,8 +193,6 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
       X[i][k] = p.lo + (p.hi - p.lo) * g.next();
     }
   }
-  std::vector<int> mine;
-  for (int i = me; i < M; i += R) mine.push_back(i);
   // Timing counters (docs/design.md, Speed): wall time of each phase as rank 0
   // sees it, and each rank's own work (CPU and wall, without the waits for the
   // other ranks), which shows how evenly the work was split.
@@ -183,18 +201,21 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
   };
   double my_cpu = 0, my_work = 0;
   auto phase_start = std::chrono::steady_clock::now();
-  double cpu_start = cpu_seconds();
-  auto end_of_work = [&] { my_cpu += cpu_seconds() - cpu_start, my_work += wall_since(phase_start); };
+  double cpu_start = cpu_seconds(), wait_start = ranks.wait_s();
+  auto end_of_work = [&] {
+    my_cpu += cpu_seconds() - cpu_start;
+    my_work += wall_since(phase_start) - (ranks.wait_s() - wait_start);  // without the waits of cooperative candidates
+  };
   auto next_phase = [&](double& phase_s) {
     phase_s = wall_since(phase_start);
     phase_start = std::chrono::steady_clock::now();
     cpu_start = cpu_seconds();
+    wait_start = ranks.wait_s();
   };
 
   // Scores, then point 0's (the family defaults') value, violation, validity.
   std::vector<double> sample_score(M + 3, 0.0);
-  parallel_for(int(mine.size()), res.threads, [&](int j) {
-    const int i = mine[j];
+  ranks.dynamic_for(M, res.threads, 1, [&](int i) {
     const CandidateValue c = evaluate_candidate(spec, full(X[i].data()), opt);
     sample_score[i] = c.score();
     if (i == 0) sample_score[M] = c.value, sample_score[M + 1] = c.violation, sample_score[M + 2] = c.valid ? 1 : 0;
@@ -233,13 +254,11 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
     starts.push_back(i);
   }
   // Per start: [best score, count, x (d), trace (per_start)].
-  const std::size_t W = std::size_t(2 + d + per_start);
-  std::vector<double> out(std::size_t(S) * W, 0.0);
-  std::vector<int> my_starts;
-  for (int s = me; s < S; s += R) my_starts.push_back(s);
-  parallel_for(int(my_starts.size()), res.threads, [&](int j) {
-    const int s = my_starts[j];
-    double* o = &out[std::size_t(s) * W];
+  const std::size_t OW = std::size_t(2 + d + per_start);
+  std::vector<double> out(std::size_t(S) * OW, 0.0);
+  // Runs local start s, its results into out[s * OW ...].
+  auto run_start = [&](int s, const WorstCaseSplit* split) {
+    double* o = &out[std::size_t(s) * OW];
     struct Ctx {
       const std::function<double(const double*)>* f;
     };
@@ -248,7 +267,7 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
     std::vector<double> bx = X[starts[s]];
     std::function<double(const double*)> f = [&](const double* x) {
       if (io::interrupted()) throw nlopt::forced_stop();
-      const double v = evaluate_candidate(spec, full(x), opt).score();
+      const double v = evaluate_candidate(spec, full(x), opt, nullptr, false, split).score();
       if (count < per_start) o[2 + d + count] = v;
       ++count;
       if (v > best) best = v, bx.assign(x, x + d);
@@ -300,10 +319,19 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
     o[0] = best;
     o[1] = double(std::min(count, per_start));
     for (int k = 0; k < d; ++k) o[2 + k] = bx[k];
-  });
-  end_of_work();
+  };
+  res.dynamic_ranks = R > 1 && ranks.has_shared_counter();
+  res.cooperative_local = cooperative(S);
+  res.cooperative_verify = cooperative(S + std::min(M, 4));
+  if (res.cooperative_local) {  // every rank computes the same out
+    for (int s = 0; s < S; ++s) run_start(s, &team);
+    end_of_work();
+  } else {
+    ranks.dynamic_for(S, res.threads, 1, [&](int s) { run_start(s, nullptr); });
+    end_of_work();
+    ranks.sum(out);
+  }
   progress.finish();
-  ranks.sum(out);
   next_phase(res.local_s);
 
   // 3. The history in canonical order; verification of the best of each start
@@ -316,7 +344,7 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
     res.search_score = std::max(res.search_score, sample_score[i]);
   }
   for (int s = 0; s < S; ++s) {
-    const double* o = &out[std::size_t(s) * W];
+    const double* o = &out[std::size_t(s) * OW];
     const long count = long(o[1]);
     for (long k = 0; k < count; ++k) {
       res.history.push_back(o[2 + d + k]);
@@ -331,20 +359,23 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
   // valid, then the worst case (min, up_body, roll, pitch, grid_min, evaluations, failures).
   const int nf = int(finalists.size());
   constexpr int FW = 12;
-  std::vector<int> my_finalists;
-  for (int k = me; k < nf; k += R) my_finalists.push_back(k);
   std::vector<double> fin(std::size_t(nf) * FW, 0.0);
-  parallel_for(int(my_finalists.size()), res.threads, [&](int j) {
-    const int k = my_finalists[j];
+  auto verify = [&](int k, const WorstCaseSplit* split) {
     WorstCaseResult w;
-    const CandidateValue c = evaluate_candidate(spec, full(finalists[k].data()), opt, &w, true);
+    const CandidateValue c = evaluate_candidate(spec, full(finalists[k].data()), opt, &w, true, split);
     double* o = &fin[std::size_t(k) * FW];
     o[0] = c.value, o[1] = c.violation, o[2] = c.valid ? 1 : 0;
     o[3] = w.min, o[4] = w.up_body.x(), o[5] = w.up_body.y(), o[6] = w.up_body.z();
     o[7] = w.roll_deg, o[8] = w.pitch_deg, o[9] = w.grid_min, o[10] = double(w.evaluations), o[11] = double(w.failures);
-  });
-  end_of_work();
-  ranks.sum(fin);
+  };
+  if (res.cooperative_verify) {  // every rank computes the same fin
+    for (int k = 0; k < nf; ++k) verify(k, &team);
+    end_of_work();
+  } else {
+    ranks.dynamic_for(nf, res.threads, 1, [&](int k) { verify(k, nullptr); });
+    end_of_work();
+    ranks.sum(fin);
+  }
   next_phase(res.verify_s);
   std::vector<CandidateValue> checked(nf);
   std::vector<WorstCaseResult> worst(nf);

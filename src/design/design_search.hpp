@@ -20,6 +20,14 @@
 // Every candidate's value depends only on its parameters, work is split by
 // index and gathered in index order: the result and the history are the same
 // for any number of threads or ranks.
+// Work split: samples over ranks (by index) and threads (dynamic). Local
+// starts and finalists likewise when there are at least 4 per worker (ranks x
+// threads); with fewer (e.g. 2 starts of unequal cost on 2 ranks, the idle
+// one waiting for the other) and a worst case made of independent pieces
+// (min-max dual, seeded search: fast_worst_case_splits), the workers instead
+// run the starts one after the other together, every candidate's seeds and
+// polish starts spread over all of them and summed back (a cooperative
+// candidate; every rank runs the same Subplex steps on the same values).
 // Constraints: a penalty of 10 x violation inside the search; the result must
 // meet them exactly (else InputError naming the option).
 #include <cstdint>
@@ -70,8 +78,11 @@ struct CandidateValue {
 // Airframe of a point with the constraints' transformation applied (centring).
 Airframe design_airframe(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt);
 // verify: the worst case with 8 times the seeds and 16 polish starts (phase 3).
+// split: how its worst-case search is spread (FastWorstCaseOptions::split;
+// the value does not depend on it).
 CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt,
-                                  WorstCaseResult* worst = nullptr, bool verify = false);
+                                  WorstCaseResult* worst = nullptr, bool verify = false,
+                                  const WorstCaseSplit* split = nullptr);
 
 // The largest smallest angle N directions can have (Fejes Toth's bound; exact
 // for N = 4, 6, 12), degrees.
@@ -98,6 +109,9 @@ struct DesignResult {
   // load imbalance.
   double sample_s = 0, local_s = 0, verify_s = 0;
   std::vector<double> rank_cpu_s, rank_work_s;
+  // How the work was split: local starts and verification as cooperative
+  // candidates; items handed out dynamically over ranks (the MPI work counter).
+  bool cooperative_local = false, cooperative_verify = false, dynamic_ranks = false;
 };
 
 // Throws InputError on bad options (arm counts, budgets, a family of the other

@@ -26,13 +26,30 @@ class Ranks {
   // Element-wise sum over ranks; every rank gets the result.
   void sum(std::vector<double>& values) const;
   void barrier() const;
+  // Wall seconds this process has spent waiting in sum() and barrier() (for
+  // the timing counters: work = wall - waits).
+  double wait_s() const { return wait_s_; }
   // Default worker threads of one rank: the cores shared by the local ranks.
   int default_threads() const;
+  // Runs f(i) once for every i in [0, n), on some thread of some rank:
+  // chunks of `chunk` items are handed out in index order from a counter on
+  // rank 0 (MPI one-sided fetch-and-add, no waiting for the other ranks), so
+  // a faster or less loaded rank takes more of them. Every rank must make the
+  // same dynamic_for calls in the same order (as for a collective; n equal);
+  // f stores its results by index, a sum() gathers them, so which rank ran
+  // which item does not change the result. One process: dynamic over the
+  // threads. Without the counter (MPI without one-sided support, or only
+  // MPI_THREAD_FUNNELED): chunk c on rank c % size.
+  void dynamic_for(int n, int threads, int chunk, const std::function<void(int)>& f) const;
+  bool has_shared_counter() const { return counter_; }
 
  private:
   Ranks() = default;
   int size_ = 1, rank_ = 0, local_size_ = 1;
   bool mpi_ = false;
+  bool counter_ = false;           // the one-sided work counter on rank 0 exists
+  mutable long long counter_base_ = 0;  // its value where the current dynamic_for starts
+  mutable double wait_s_ = 0;
 };
 
 // True when this build has MPI.

@@ -107,5 +107,40 @@ TEST(WorstCaseFast, UnidirectionalCountsNoHoverAsZero) {
   EXPECT_GT(r.min, dense - 5e-3);
 }
 
+TEST(WorstCaseFast, SplitPiecesGiveTheSameResult) {
+  // The design search spreads one candidate's seeds and polish starts over
+  // ranks and threads (opt.split): a split that runs the pieces backwards,
+  // each into a scratch row, must give the sequential result bit for bit.
+  int calls = 0;
+  const WorstCaseSplit backwards = [&](int n, int width, const std::function<void(int, double*)>& f,
+                                       std::vector<double>& out) {
+    ++calls;
+    for (int i = n - 1; i >= 0; --i) {
+      std::vector<double> row(std::size_t(width), 0.0);
+      f(i, row.data());
+      std::copy(row.begin(), row.end(), out.begin() + std::ptrdiff_t(i) * width);
+    }
+  };
+  FastWorstCaseOptions mm, uni;
+  mm.objective = HoverObjective::MinMax;
+  uni.unidirectional = true;
+  for (auto [name, opt] : {std::pair{"hex_rot", mm}, std::pair{"six_minmax_rot", mm}, std::pair{"cub_fix", uni}}) {
+    SCOPED_TRACE(name);
+    EXPECT_TRUE(fast_worst_case_splits(opt));
+    const Airframe af = load_airframe(test::geometry(name));
+    const WorstCaseResult a = fast_worst_case(af, opt);
+    opt.split = &backwards;
+    calls = 0;
+    const WorstCaseResult b = fast_worst_case(af, opt);
+    EXPECT_EQ(calls, 2);  // seeds, then polish starts
+    EXPECT_EQ(a.min, b.min);
+    EXPECT_EQ(a.up_body, b.up_body);
+    EXPECT_EQ(a.evaluations, b.evaluations);
+    EXPECT_EQ(a.failures, b.failures);
+    EXPECT_EQ(a.grid_min, b.grid_min);
+  }
+  EXPECT_FALSE(fast_worst_case_splits(FastWorstCaseOptions{}));  // the closed form has no pieces
+}
+
 }  // namespace
 }  // namespace momav

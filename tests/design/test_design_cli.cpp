@@ -110,5 +110,42 @@ TEST(DesignCli, MpiTwoRanksEqualOneProcess) {
   std::filesystem::remove_all(d);
 }
 
+// Min-max with 2 local starts: one process runs them one after the other,
+// 2 and 3 ranks spread every candidate over the ranks (cooperative
+// candidates, design_search.hpp). Same search, same result, same history.
+TEST(DesignCli, MpiCooperativeMinmaxTwoAndThreeRanksEqualOneProcess) {
+  if (!design::mpi_available()) GTEST_SKIP() << "built without MPI";
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not found";
+  const std::string d = tmpdir("mpimm");
+  const std::string args = " -q design --arms 6 --objective minmax --evaluations 40 --seed 4 --threads 1 "
+                           "--no-figure --json --out ";
+  const auto one = test::run_momav(args + d + "/one");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const auto a = nlohmann::json::parse(one.out);
+  std::ifstream h1(d + "/one/design_6_rot_X2_minmax_history.csv");
+  const std::string s1((std::istreambuf_iterator<char>(h1)), {});
+  EXPECT_FALSE(s1.empty());
+  for (int np : {2, 3}) {
+    const std::string out = d + "/np" + std::to_string(np);
+    const std::string cmd = "mpirun -np " + std::to_string(np) + " --allow-run-as-root --oversubscribe '" +
+                            std::string(MOMAV_EXE) + "'" + args + out + " >" + out + ".json 2>" + out + ".err";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream in(out + ".json");
+    const auto b = nlohmann::json::parse(in);
+    EXPECT_EQ(b["ranks"], np);
+    EXPECT_EQ(b["starts"], 2);
+    EXPECT_TRUE(b["timing"]["cooperative_local"]) << np;  // the path this test is about
+    EXPECT_TRUE(b["timing"]["cooperative_verify"]) << np;
+    EXPECT_EQ(b["best"]["value"], a["best"]["value"]) << np;
+    EXPECT_EQ(b["best"]["parameters"], a["best"]["parameters"]) << np;
+    EXPECT_EQ(b["best"]["gravity_body"], a["best"]["gravity_body"]) << np;
+    EXPECT_EQ(b["evaluations"], a["evaluations"]) << np;
+    std::ifstream h2(out + "/design_6_rot_X2_minmax_history.csv");
+    const std::string s2((std::istreambuf_iterator<char>(h2)), {});
+    EXPECT_EQ(s1, s2) << np;
+  }
+  std::filesystem::remove_all(d);
+}
+
 }  // namespace
 }  // namespace momav

@@ -50,6 +50,28 @@ TEST(DesignSearch, SameResultOnOneAndTwoThreads) {
   EXPECT_GE(a.best.value, a.start_value.value);
 }
 
+// Min-max with 2 starts: on one thread the starts run as they are, on two
+// each candidate is spread over both threads (cooperative, design_search.hpp).
+// The two ways of splitting must give the same search.
+TEST(DesignSearch, MinmaxCooperativeCandidatesSameResultAsOneThread) {
+  DesignOptions o = small(1);
+  o.arms = 6;
+  o.objective = HoverObjective::MinMax;
+  o.evaluations = 40;
+  o.starts = 0;  // 2 starts: fewer than 4 per worker on 2 threads
+  o.seed = 4;
+  const DesignResult a = run_design(o, Ranks::world());
+  o.threads = 2;
+  const DesignResult b = run_design(o, Ranks::world());
+  EXPECT_EQ(a.starts, 2);
+  EXPECT_EQ(a.values, b.values);
+  EXPECT_EQ(a.history, b.history);
+  EXPECT_EQ(a.best.value, b.best.value);
+  EXPECT_EQ(a.worst.up_body, b.worst.up_body);
+  EXPECT_EQ(a.worst.evaluations, b.worst.evaluations);
+  EXPECT_GE(a.best.value, a.start_value.value);
+}
+
 TEST(DesignSearch, ResultRecheckedOnADenseSphere) {
   DesignOptions o = small(2);
   o.arms = 6;
