@@ -201,6 +201,47 @@ Airframe family_airframe_unchecked(const FamilySpec& spec, const std::vector<dou
   return af;
 }
 
+std::vector<double> family_values_of(const FamilySpec& spec, const Airframe& af, const std::string& option) {
+  const std::string& f = spec.family;
+  if (f != "rotating-free" && f != "fixed-free")
+    throw InputError("", option, fmt::format("a start airframe needs a free family (rotating-free, fixed-free), not {}", f));
+  if (spec.options.symmetry != Symmetry::None) throw InputError("", option, "a start airframe cannot be combined with --symmetry");
+  if (af.arm_count() != spec.arms)
+    throw InputError("", option, fmt::format("{} has {} arms, the search {}", af.name, af.arm_count(), spec.arms));
+  const ArmKind kind = spec.arm_type;
+  double L = 0;
+  for (const Arm& a : af.arms) {
+    if (a.kind != kind)
+      throw InputError("", option, fmt::format("{} has {} arms; the search has {} arms", af.name,
+                                               a.kind == ArmKind::Rotating ? "rotating" : "fixed",
+                                               kind == ArmKind::Rotating ? "rotating" : "fixed"));
+    L += a.position_m.norm() / af.arm_count();
+  }
+  std::vector<double> v = spec.defaults();
+  v[spec.index("arm_length_m")] = L;
+  auto set_direction = [&](const std::string& az, const std::string& el, const Vec3& d) {
+    const Vec3 u = d.normalized();
+    v[spec.index(az)] = rad2deg(std::atan2(u.y(), u.x()));
+    v[spec.index(el)] = rad2deg(std::asin(std::clamp(u.z(), -1.0, 1.0)));
+  };
+  for (int k = 0; k < spec.arms; ++k) {
+    const Arm& a = af.arms[k];
+    if (std::abs(a.position_m.norm() - L) > 1e-6 * L)
+      throw InputError("", option, fmt::format("{}: arm {} is {:.6g} m from the centre, the mean is {:.6g} m (the family "
+                                               "has one arm length)", af.name, k, a.position_m.norm(), L));
+    set_direction(fmt::format("az{}_deg", k), fmt::format("el{}_deg", k), a.position_m);
+    if (kind == ArmKind::Fixed) {
+      set_direction(fmt::format("thrust_az{}_deg", k), fmt::format("thrust_el{}_deg", k), a.thrust_direction);
+    } else if (spec.options.independent_axes) {
+      set_direction(fmt::format("axis_az{}_deg", k), fmt::format("axis_el{}_deg", k), a.rotation_axis);
+    } else if (a.rotation_axis.normalized().cross(a.position_m.normalized()).norm() > 1e-6) {
+      throw InputError("", option, fmt::format("{}: arm {}'s rotation axis is not along the arm (use --independent-axes)",
+                                               af.name, k));
+    }
+  }
+  return v;
+}
+
 Airframe build_family_airframe(const FamilySpec& spec, const std::vector<double>& values, const std::string& name) {
   const int li = spec.index("arm_length_m");
   if (!(values[li] > 0)) throw InputError("", "--param", "arm_length_m: must be > 0");

@@ -70,6 +70,15 @@ Airframe build_family_airframe(const FamilySpec& spec, const std::vector<double>
 // Same without validation (fast path for searches: the caller checks rank).
 Airframe family_airframe_unchecked(const FamilySpec& spec, const std::vector<double>& values);
 
+// The point of a free family (rotating-free, fixed-free; no symmetry option)
+// that is this airframe: arm directions (and fixed thrust directions, or
+// rotation axes with independent axes) as azimuth/elevation, arm_length_m
+// the common motor distance. Rotating arms' thrust_at_zero is not a family
+// parameter (the family's arm turns through the same plane of forces).
+// Throws InputError naming `option` when the airframe is no point of the
+// family (other arm count or type, unequal arm lengths, an axis off the arm).
+std::vector<double> family_values_of(const FamilySpec& spec, const Airframe& af, const std::string& option);
+
 // An airframe file (docs/airframe-format.md) of the airframe: loads back to the same arms.
 std::string airframe_yaml(const Airframe& af, const std::string& comment = "");
 

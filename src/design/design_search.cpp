@@ -181,10 +181,12 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
 
   // 1. Global sample.
   std::vector<std::vector<double>> X(M, std::vector<double>(d));
+  if (!opt.start.empty() && opt.start.size() != spec.parameters.size())
+    throw InputError("", "--start", fmt::format("{} values for {} parameters", opt.start.size(), spec.parameters.size()));
   for (int i = 0; i < M; ++i)
     for (int k = 0; k < d; ++k) {
       const FamilyParameter& p = spec.parameters[dims[k]];
-      X[i][k] = p.default_value;
+      X[i][k] = opt.start.empty() ? p.default_value : std::clamp(opt.start[dims[k]], p.lo, p.hi);
     }
   for (int i = 1; i < M; ++i) {
     SampleRng g(opt.seed, std::uint64_t(i));

@@ -8,7 +8,8 @@
 // Method (a multistart in the manner of NLopt's MLSL, written out so that it
 // can be split over threads and MPI ranks; NLopt's own MLSL runs in one process):
 //  1. global phase: a seeded sample of the parameter box (point 0 = the
-//     family's defaults, e.g. the octahedron for 6 rotating arms; every point
+//     family's defaults, e.g. the octahedron for 6 rotating arms, or
+//     DesignOptions::start; every point
 //     from its own generator seeded by (seed, index));
 //  2. local phase: NLopt Subplex (LN_SBPLX, derivative-free, deterministic)
 //     from the best distinct samples, each with an equal share of the budget;
@@ -64,6 +65,9 @@ struct DesignOptions {
   long evaluations = 2000;  // candidates, both phases
   std::uint64_t seed = 1;
   int starts = 0;           // local starts; 0 = evaluations / 400 within 2..32
+  // Point 0 of the sample (spec order, arm_length_m ignored: arm_length_m
+  // above); empty = the family defaults (family_values_of: from a file).
+  std::vector<double> start;
   int threads = 0;          // per rank; 0 = Ranks::default_threads()
   bool progress = true;
 };

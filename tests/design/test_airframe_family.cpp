@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "analysis/worst_case_fast.hpp"
 #include "core/airframe.hpp"
@@ -85,6 +86,26 @@ TEST(AirframeFamily, YamlRoundTrip) {
       }
     }
   }
+}
+
+TEST(AirframeFamily, FreeFamilyPointOfAFileRebuildsIt) {
+  // momav design --start FILE: the free family's point of a file is that file.
+  for (auto [name, family, arms] : {std::tuple{"cub_fix", "fixed-free", 8}, std::tuple{"oct_rot", "rotating-free", 6},
+                                    std::tuple{"six_minmax_rot", "rotating-free", 6}}) {
+    SCOPED_TRACE(name);
+    const Airframe file = load_airframe(test::geometry(name));
+    const FamilySpec s = family_spec(family, arms);
+    const std::vector<double> v = family_values_of(s, file, "--start");
+    EXPECT_NEAR(v[s.index("arm_length_m")], file.arms[0].position_m.norm(), 1e-12);
+    const Airframe back = build_family_airframe(s, v);
+    expect_same_arms(back, file, 1e-9);
+    for (int i = 0; i < arms; ++i) EXPECT_NEAR(back.arms[i].position_m.norm(), file.arms[i].position_m.norm(), 1e-9);
+  }
+  // Not a point of the family: other arm count, other arm type, a symmetry option.
+  const Airframe hex_rot = load_airframe(test::geometry("hex_rot"));
+  EXPECT_THROW(family_values_of(family_spec("fixed-free", 6), hex_rot, "--start"), InputError);
+  EXPECT_THROW(family_values_of(family_spec("rotating-free", 8), hex_rot, "--start"), InputError);
+  EXPECT_THROW(family_values_of(family_spec("rotating-ring", 6), hex_rot, "--start"), InputError);
 }
 
 TEST(AirframeFamily, BadInput) {

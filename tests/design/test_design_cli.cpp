@@ -77,7 +77,8 @@ TEST(DesignCli, DesignJsonContractAndBadInput) {
   EXPECT_NEAR(nlohmann::json::parse(w.out)["min"].get<double>(), b["value"].get<double>(), 1e-8);
   for (const char* bad : {"--arms 3", "--arms 13", "--arm-type wobbly", "--family triangle", "--min-arm-angle 120",
                           "--prop-radius 0.9", "--metric X3", "--objective l1", "--arm-type fixed --family rotating-ring",
-                          "--evaluations 0", "--arms 7 --symmetry central"})
+                          "--evaluations 0", "--arms 7 --symmetry central", "--arms 8 --start hex_rot",
+                          "--start hex_fix", "--start oct_rot --family rotating-ring", "--start /nonexistent.yaml"})
     EXPECT_EQ(test::run_momav(std::string("-q design --evaluations 50 --no-figure --out ") + d + " " + bad).status, 2)
         << bad;
   std::filesystem::remove_all(d);

@@ -8,6 +8,7 @@
 
 #include "analysis/efficiency.hpp"
 #include "analysis/worst_case.hpp"
+#include "analysis/worst_case_fast.hpp"
 #include "core/hover_problem.hpp"
 #include "core/orientation_grid.hpp"
 #include "core/rotation.hpp"
@@ -70,6 +71,28 @@ TEST(DesignSearch, MinmaxCooperativeCandidatesSameResultAsOneThread) {
   EXPECT_EQ(a.worst.up_body, b.worst.up_body);
   EXPECT_EQ(a.worst.evaluations, b.worst.evaluations);
   EXPECT_GE(a.best.value, a.start_value.value);
+}
+
+TEST(DesignSearch, StartedFromCubFixKeepsAtLeastItsValue) {
+  // Push-only, 8 fixed arms: from the family default (the tilted octagon,
+  // which cannot hover everywhere) the search does not reach cub_fix
+  // (docs/design.md); started from cub_fix it must return at least its value.
+  const Airframe cub = load_airframe(test::geometry("cub_fix"));
+  DesignOptions o = small(1);
+  o.arms = 8;
+  o.arm_type = ArmKind::Fixed;
+  o.unidirectional = true;
+  o.evaluations = 30;
+  const FamilySpec spec = family_spec("fixed-free", 8);
+  o.start = family_values_of(spec, cub, "--start");
+  o.arm_length_m = o.start[spec.index("arm_length_m")];
+  const DesignResult r = run_design(o, Ranks::world());
+  FastWorstCaseOptions f;
+  f.unidirectional = true;
+  const double cub_value = fast_worst_case(cub, f).min;
+  EXPECT_GT(cub_value, 0.2);  // cub_fix hovers push-only everywhere (dense sphere 0.2041, docs/design.md)
+  EXPECT_NEAR(r.start_value.value, cub_value, 1e-9);
+  EXPECT_GE(r.best.value, cub_value - 1e-9);
 }
 
 TEST(DesignSearch, ResultRecheckedOnADenseSphere) {
