@@ -85,6 +85,7 @@ CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<doub
   } catch (const InputError&) {
     c.valid = false;
   }
+  if (!c.valid && opt.unidirectional) c.cannot_hover = 1;  // below every airframe that hovers somewhere
   if (c.valid) {
     FastWorstCaseOptions o;
     o.metric = opt.metric;
@@ -97,6 +98,7 @@ CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<doub
     }
     const WorstCaseResult r = fast_worst_case(af, o);
     c.value = std::isfinite(r.min) ? r.min : 0.0;
+    if (opt.unidirectional) c.cannot_hover = r.evaluations > 0 ? double(r.failures) / double(r.evaluations) : 0.0;
     if (worst) *worst = r;
   }
   return c;
@@ -387,6 +389,7 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
     worst[k].min = o[3], worst[k].up_body = Eigen::Vector3d(o[4], o[5], o[6]);
     worst[k].roll_deg = o[7], worst[k].pitch_deg = o[8], worst[k].grid_min = o[9];
     worst[k].evaluations = long(o[10]), worst[k].failures = long(o[11]);
+    checked[k].cannot_hover = !opt.unidirectional ? 0.0 : !checked[k].valid ? 1.0 : o[10] > 0 ? o[11] / o[10] : 0.0;
   }
   res.verified = nf;
   int win = 0;

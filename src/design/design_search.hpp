@@ -77,7 +77,13 @@ struct CandidateValue {
   double value = 0;      // worst case of the metric (0 when not fully actuated)
   double violation = 0;  // 0 when every constraint holds
   bool valid = false;
-  double score() const { return value - 10.0 * violation; }
+  // With --unidirectional, the share of the worst-case seeds where the
+  // airframe cannot hover (1 when not fully actuated; 0 otherwise): with
+  // value 0 the score is minus this share, so the search still
+  // climbs towards airframes that hover everywhere (most push-only points
+  // hover nowhere near everywhere: a flat 0 would leave Subplex blind).
+  double cannot_hover = 0;
+  double score() const { return (value > 0 ? value : -cannot_hover) - 10.0 * violation; }
 };
 // Airframe of a point with the constraints' transformation applied (centring).
 Airframe design_airframe(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt);

@@ -95,6 +95,29 @@ TEST(DesignSearch, StartedFromCubFixKeepsAtLeastItsValue) {
   EXPECT_GE(r.best.value, cub_value - 1e-9);
 }
 
+TEST(DesignSearch, PushOnlyScoreCountsWhereItCannotHover) {
+  // Six push-only arms: the allocation is unique and odd in u (w(-u) = -w(u)),
+  // so at most one of u and -u can hover: at least half the sphere cannot
+  // (docs/design.md). The score is minus that share, below every airframe
+  // that hovers everywhere (cub_fix: value 0.2041, share 0).
+  DesignOptions o = small(1);
+  o.arm_type = ArmKind::Fixed;
+  o.unidirectional = true;
+  o.arms = 6;
+  const FamilySpec six = family_spec("fixed-free", 6);
+  const CandidateValue oct = evaluate_candidate(six, family_values_of(six, load_airframe(test::geometry("oct_fix")), "t"), o);
+  EXPECT_EQ(oct.value, 0.0);
+  EXPECT_GE(oct.cannot_hover, 0.45);
+  EXPECT_LE(oct.cannot_hover, 1.0);
+  EXPECT_EQ(oct.score(), -oct.cannot_hover);
+  o.arms = 8;
+  const FamilySpec eight = family_spec("fixed-free", 8);
+  const CandidateValue cub = evaluate_candidate(eight, family_values_of(eight, load_airframe(test::geometry("cub_fix")), "t"), o);
+  EXPECT_GT(cub.value, 0.2);
+  EXPECT_EQ(cub.cannot_hover, 0.0);
+  EXPECT_EQ(cub.score(), cub.value);
+}
+
 TEST(DesignSearch, ResultRecheckedOnADenseSphere) {
   DesignOptions o = small(2);
   o.arms = 6;
