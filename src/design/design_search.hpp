@@ -8,7 +8,8 @@
 // Method (a multistart in the manner of NLopt's MLSL, written out so that it
 // can be split over threads and MPI ranks; NLopt's own MLSL runs in one process):
 //  1. global phase: a seeded sample of the parameter box (point 0 = the
-//     family's defaults, e.g. the octahedron for 6 rotating arms; every point
+//     family's defaults, e.g. the octahedron for 6 rotating arms, or
+//     DesignOptions::start; every point
 //     from its own generator seeded by (seed, index));
 //  2. local phase: NLopt Subplex (LN_SBPLX, derivative-free, deterministic)
 //     from the best distinct samples, each with an equal share of the budget;
@@ -20,6 +21,14 @@
 // Every candidate's value depends only on its parameters, work is split by
 // index and gathered in index order: the result and the history are the same
 // for any number of threads or ranks.
+// Work split: samples over ranks (by index) and threads (dynamic). Local
+// starts and finalists likewise when there are at least 4 per worker (ranks x
+// threads); with fewer (e.g. 2 starts of unequal cost on 2 ranks, the idle
+// one waiting for the other) and a worst case made of independent pieces
+// (min-max dual, seeded search: fast_worst_case_splits), the workers instead
+// run the starts one after the other together, every candidate's seeds and
+// polish starts spread over all of them and summed back (a cooperative
+// candidate; every rank runs the same Subplex steps on the same values).
 // Constraints: a penalty of 10 x violation inside the search; the result must
 // meet them exactly (else InputError naming the option).
 #include <cstdint>
@@ -56,6 +65,9 @@ struct DesignOptions {
   long evaluations = 2000;  // candidates, both phases
   std::uint64_t seed = 1;
   int starts = 0;           // local starts; 0 = evaluations / 400 within 2..32
+  // Point 0 of the sample (spec order, arm_length_m ignored: arm_length_m
+  // above); empty = the family defaults (family_values_of: from a file).
+  std::vector<double> start;
   int threads = 0;          // per rank; 0 = Ranks::default_threads()
   bool progress = true;
 };
@@ -65,13 +77,22 @@ struct CandidateValue {
   double value = 0;      // worst case of the metric (0 when not fully actuated)
   double violation = 0;  // 0 when every constraint holds
   bool valid = false;
-  double score() const { return value - 10.0 * violation; }
+  // With --unidirectional, the share of the worst-case seeds where the
+  // airframe cannot hover (1 when not fully actuated; 0 otherwise): with
+  // value 0 the score is minus this share, so the search still
+  // climbs towards airframes that hover everywhere (most push-only points
+  // hover nowhere near everywhere: a flat 0 would leave Subplex blind).
+  double cannot_hover = 0;
+  double score() const { return (value > 0 ? value : -cannot_hover) - 10.0 * violation; }
 };
 // Airframe of a point with the constraints' transformation applied (centring).
 Airframe design_airframe(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt);
 // verify: the worst case with 8 times the seeds and 16 polish starts (phase 3).
+// split: how its worst-case search is spread (FastWorstCaseOptions::split;
+// the value does not depend on it).
 CandidateValue evaluate_candidate(const FamilySpec& spec, const std::vector<double>& values, const DesignOptions& opt,
-                                  WorstCaseResult* worst = nullptr, bool verify = false);
+                                  WorstCaseResult* worst = nullptr, bool verify = false,
+                                  const WorstCaseSplit* split = nullptr);
 
 // The largest smallest angle N directions can have (Fejes Toth's bound; exact
 // for N = 4, 6, 12), degrees.
@@ -98,6 +119,9 @@ struct DesignResult {
   // load imbalance.
   double sample_s = 0, local_s = 0, verify_s = 0;
   std::vector<double> rank_cpu_s, rank_work_s;
+  // How the work was split: local starts and verification as cooperative
+  // candidates; items handed out dynamically over ranks (the MPI work counter).
+  bool cooperative_local = false, cooperative_verify = false, dynamic_ranks = false;
 };
 
 // Throws InputError on bad options (arm counts, budgets, a family of the other

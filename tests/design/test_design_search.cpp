@@ -8,6 +8,7 @@
 
 #include "analysis/efficiency.hpp"
 #include "analysis/worst_case.hpp"
+#include "analysis/worst_case_fast.hpp"
 #include "core/hover_problem.hpp"
 #include "core/orientation_grid.hpp"
 #include "core/rotation.hpp"
@@ -48,6 +49,73 @@ TEST(DesignSearch, SameResultOnOneAndTwoThreads) {
   EXPECT_LE(a.evaluations, 300);
   // Never worse than the starting point (the family defaults).
   EXPECT_GE(a.best.value, a.start_value.value);
+}
+
+// Min-max with 2 starts: on one thread the starts run as they are, on two
+// each candidate is spread over both threads (cooperative, design_search.hpp).
+// The two ways of splitting must give the same search.
+TEST(DesignSearch, MinmaxCooperativeCandidatesSameResultAsOneThread) {
+  DesignOptions o = small(1);
+  o.arms = 6;
+  o.objective = HoverObjective::MinMax;
+  o.evaluations = 40;
+  o.starts = 0;  // 2 starts: fewer than 4 per worker on 2 threads
+  o.seed = 4;
+  const DesignResult a = run_design(o, Ranks::world());
+  o.threads = 2;
+  const DesignResult b = run_design(o, Ranks::world());
+  EXPECT_EQ(a.starts, 2);
+  EXPECT_EQ(a.values, b.values);
+  EXPECT_EQ(a.history, b.history);
+  EXPECT_EQ(a.best.value, b.best.value);
+  EXPECT_EQ(a.worst.up_body, b.worst.up_body);
+  EXPECT_EQ(a.worst.evaluations, b.worst.evaluations);
+  EXPECT_GE(a.best.value, a.start_value.value);
+}
+
+TEST(DesignSearch, StartedFromCubFixKeepsAtLeastItsValue) {
+  // Push-only, 8 fixed arms: from the family default (the tilted octagon,
+  // which cannot hover everywhere) the search does not reach cub_fix
+  // (docs/design.md); started from cub_fix it must return at least its value.
+  const Airframe cub = load_airframe(test::geometry("cub_fix"));
+  DesignOptions o = small(1);
+  o.arms = 8;
+  o.arm_type = ArmKind::Fixed;
+  o.unidirectional = true;
+  o.evaluations = 30;
+  const FamilySpec spec = family_spec("fixed-free", 8);
+  o.start = family_values_of(spec, cub, "--start");
+  o.arm_length_m = o.start[spec.index("arm_length_m")];
+  const DesignResult r = run_design(o, Ranks::world());
+  FastWorstCaseOptions f;
+  f.unidirectional = true;
+  const double cub_value = fast_worst_case(cub, f).min;
+  EXPECT_GT(cub_value, 0.2);  // cub_fix hovers push-only everywhere (dense sphere 0.2041, docs/design.md)
+  EXPECT_NEAR(r.start_value.value, cub_value, 1e-9);
+  EXPECT_GE(r.best.value, cub_value - 1e-9);
+}
+
+TEST(DesignSearch, PushOnlyScoreCountsWhereItCannotHover) {
+  // Six push-only arms: the allocation is unique and odd in u (w(-u) = -w(u)),
+  // so at most one of u and -u can hover: at least half the sphere cannot
+  // (docs/design.md). The score is minus that share, below every airframe
+  // that hovers everywhere (cub_fix: value 0.2041, share 0).
+  DesignOptions o = small(1);
+  o.arm_type = ArmKind::Fixed;
+  o.unidirectional = true;
+  o.arms = 6;
+  const FamilySpec six = family_spec("fixed-free", 6);
+  const CandidateValue oct = evaluate_candidate(six, family_values_of(six, load_airframe(test::geometry("oct_fix")), "t"), o);
+  EXPECT_EQ(oct.value, 0.0);
+  EXPECT_GE(oct.cannot_hover, 0.45);
+  EXPECT_LE(oct.cannot_hover, 1.0);
+  EXPECT_EQ(oct.score(), -oct.cannot_hover);
+  o.arms = 8;
+  const FamilySpec eight = family_spec("fixed-free", 8);
+  const CandidateValue cub = evaluate_candidate(eight, family_values_of(eight, load_airframe(test::geometry("cub_fix")), "t"), o);
+  EXPECT_GT(cub.value, 0.2);
+  EXPECT_EQ(cub.cannot_hover, 0.0);
+  EXPECT_EQ(cub.score(), cub.value);
 }
 
 TEST(DesignSearch, ResultRecheckedOnADenseSphere) {
