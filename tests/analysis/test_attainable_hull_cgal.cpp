@@ -9,6 +9,7 @@
 #include "core/orientation_grid.hpp"
 #include <nlohmann/json.hpp>
 
+#include "sanitizer_sizes.hpp"
 #include "test_support.hpp"
 
 using namespace momav;
@@ -32,7 +33,10 @@ TEST(AttainableHullCgal, UnitCubeHasTwelveFacets) {
 }
 
 TEST(AttainableHullCgal, SameFacetsAndMarginsAsTheExactEnumeration) {
-  for (const char* name : {"oct_fix", "cub_fix"}) {
+  // Under the sanitizers (sanitizer_sizes.hpp) only oct_fix: cub_fix's hull of 256 corners is ~90% of
+  // this test's time (11 CPU-s of a Release build), 20-60x that under ASan + UBSan.
+  const std::vector<const char*> names = test::sized<std::vector<const char*>>({"oct_fix", "cub_fix"}, {"oct_fix"});
+  for (const char* name : names) {
     const Airframe af = load_airframe(test::geometry(name));
     const WrenchMap map(af, WrenchMap::Options{false});
     HoverLimits lim;
@@ -71,9 +75,12 @@ TEST(AttainableHullCgal, SameFacetsAndMarginsAsTheExactEnumeration) {
 }
 
 TEST(AttainableHullCgal, FeasibilityWithTheCgalHullGivesTheSameMargins) {
-  const std::string common = " --mass 1 --max-thrust 6 --grid sphere:40 --json --no-csv";
-  const auto a = test::run_momav("-q feasibility cub_fix" + common);
-  const auto b = test::run_momav("-q feasibility cub_fix --hull cgal" + common);
+  // Under the sanitizers oct_fix (64 corners instead of 256) on a coarser grid.
+  const std::string af = test::sized<std::string>("cub_fix", "oct_fix");
+  const std::string common = " --mass 1 --max-thrust 6 --grid " + test::sized<std::string>("sphere:40", "sphere:10") +
+                             " --json --no-csv";
+  const auto a = test::run_momav("-q feasibility " + af + common);
+  const auto b = test::run_momav("-q feasibility " + af + " --hull cgal" + common);
   ASSERT_EQ(a.status, 0) << a.err;
   ASSERT_EQ(b.status, 0) << b.err;
   const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);

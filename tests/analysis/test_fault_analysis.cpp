@@ -11,6 +11,7 @@
 #include "core/hover_minmax.hpp"
 #include "core/rotation.hpp"
 #include "io/errors.hpp"
+#include "sanitizer_sizes.hpp"
 #include "test_support.hpp"
 
 namespace momav {
@@ -122,7 +123,9 @@ TEST(FaultAnalysis, IntactCaseEqualsTheFeasibilityMap) {
 TEST(FaultAnalysis, BoundedJamCaseAgreesWithIpopt) {
   const Airframe af = load_airframe(test::geometry("momav"));
   for (const HoverObjective obj : {HoverObjective::LeastSquares, HoverObjective::MinMax}) {
-    const OrientationGrid g = make_grid(obj == HoverObjective::MinMax ? "sphere:24" : "sphere:60");
+    // Under the sanitizers (sanitizer_sizes.hpp) a third and a fifth of the orientations.
+    const OrientationGrid g = make_grid(obj == HoverObjective::MinMax ? test::sized<std::string>("sphere:24", "sphere:8")
+                                                                      : test::sized<std::string>("sphere:60", "sphere:12"));
     FaultOptions opt;
     opt.mass_kg = 2.5;
     opt.max_thrust_N = 7.0;

@@ -13,6 +13,7 @@
 #include "core/hover_dual_newton.hpp"
 #include "core/rotation.hpp"
 #include "core/orientation_grid.hpp"
+#include "sanitizer_sizes.hpp"
 #include "test_support.hpp"
 
 namespace momav {
@@ -50,7 +51,8 @@ TEST(AttainableSet, ZonotopeMarginsEqualRayShootingForFixedArms) {
     ASSERT_TRUE(set.exact);
     const MarginEvaluator ev(set, 1.0);
     int checked = 0;
-    for (const auto& o : make_grid("sphere:12").points) {
+    // Under the sanitizers (sanitizer_sizes.hpp) fewer hover points, each with the same 2 x 400 rays.
+    for (const auto& o : make_grid(test::sized<std::string>("sphere:12", "sphere:3")).points) {
       const Vec6 p = (Vec6() << o.up_body, 0, 0, 0).finished();
       if (!solve_hover_dual_newton(map, lim, p).ok()) continue;
       const ControlMargins m = ev.evaluate(p);
@@ -78,9 +80,12 @@ TEST(AttainableSet, RotatingArmsInnerMarginIsConservativeWithinTheStatedBound) {
   EXPECT_FALSE(set.exact);
   EXPECT_NEAR(set.shrink, std::cos(kPi / 16), 1e-12);
   const MarginEvaluator ev(set, 1.0);
-  for (const auto& o : make_grid("sphere:6").points) {
+  int checked = 0;
+  // Under the sanitizers fewer hover points, each with the same 300 rays.
+  for (const auto& o : make_grid(test::sized<std::string>("sphere:6", "sphere:2")).points) {
     const Vec6 p = (Vec6() << o.up_body, 0, 0, 0).finished();
     if (!solve_hover_dual_newton(map, lim, p).ok()) continue;
+    ++checked;
     const ControlMargins m = ev.evaluate(p);
     const double rf = ray_min(map, lim, p, true, 300);
     EXPECT_LE(m.force, rf + 1e-7);  // inner polytope: conservative
@@ -88,6 +93,7 @@ TEST(AttainableSet, RotatingArmsInnerMarginIsConservativeWithinTheStatedBound) {
     // A priori bound: true >= margin >= k true - (1 - k)|p|; rf >= true.
     EXPECT_GE(m.force, set.shrink * rf - (1 - set.shrink) * 1.0 - 0.02);
   }
+  EXPECT_GT(checked, 0);
 }
 
 TEST(Feasibility, MapCountsAndFailuresNeverFeasible) {
@@ -125,11 +131,12 @@ TEST(Feasibility, HexRotSizedByTheClosedFormWorstCase) {
   const FeasibilitySummary s = summarize(compute_feasibility(af, grid, o));
   EXPECT_GT(s.infeasible, 0u);
   EXPECT_EQ(s.failed, 0u);
-  // Ipopt decides the same orientations.
+  // Ipopt decides the same orientations (under the sanitizers on a 60-degree grid).
+  const OrientationGrid fine = make_grid(test::sized<std::string>("paper:30", "paper:60"));
   o.solver = HoverSolver::Ipopt;
-  const FeasibilitySummary si = summarize(compute_feasibility(af, make_grid("paper:30"), o));
+  const FeasibilitySummary si = summarize(compute_feasibility(af, fine, o));
   o.solver = HoverSolver::Auto;
-  const FeasibilitySummary sa = summarize(compute_feasibility(af, make_grid("paper:30"), o));
+  const FeasibilitySummary sa = summarize(compute_feasibility(af, fine, o));
   EXPECT_EQ(si.feasible, sa.feasible);
   EXPECT_EQ(si.infeasible + si.failed, sa.infeasible);
 }

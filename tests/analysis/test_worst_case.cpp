@@ -8,6 +8,7 @@
 #include "analysis/efficiency.hpp"
 #include "analysis/worst_case.hpp"
 #include "core/rotation.hpp"
+#include "sanitizer_sizes.hpp"
 #include "test_support.hpp"
 
 namespace momav {
@@ -106,7 +107,8 @@ TEST(WorstCase, OctRotRoundedVectorsLieSlightlyBelowTheExactValues) {
 }
 
 TEST(WorstCase, MinMaxObjectiveNeverLowersTheWorstX2) {
-  for (const char* name : {"hex_rot", "oct_rot"}) {
+  // Under the sanitizers (sanitizer_sizes.hpp) hex_rot only.
+  for (const char* name : test::sized<std::vector<const char*>>({"hex_rot", "oct_rot"}, {"hex_rot"})) {
     const Airframe af = load_airframe(test::geometry(name));
     WorstCaseOptions o;
     o.seed_grid = "paper:10";

@@ -11,6 +11,7 @@
 #include "core/hover_problem.hpp"
 #include "core/orientation_grid.hpp"
 #include "core/rotation.hpp"
+#include "sanitizer_sizes.hpp"
 #include "test_support.hpp"
 
 namespace momav {
@@ -64,8 +65,10 @@ TEST(WorstCaseFast, NeverAboveTheNloptSearch) {
 TEST(WorstCaseFast, MinmaxDualAgainstDenseSphere) {
   // six/seven/eight_minmax_rot: the shipped min-max designs (docs/design.md),
   // better than the octahedron (2/3) and, seven and eight, than the cube (1/sqrt 2).
-  for (const char* name : {"tet_rot", "oct_rot", "cub_rot", "hex_rot", "sqr_rot", "cub_fix", "hex_fix", "six_minmax_rot",
-                           "seven_minmax_rot", "eight_minmax_rot"}) {
+  // Under the sanitizers (sanitizer_sizes.hpp) three of them: rotating, fixed, a shipped min-max design.
+  const std::vector<const char*> all = {"tet_rot", "oct_rot", "cub_rot", "hex_rot", "sqr_rot", "cub_fix", "hex_fix",
+                                        "six_minmax_rot", "seven_minmax_rot", "eight_minmax_rot"};
+  for (const char* name : test::sized<std::vector<const char*>>(all, {"tet_rot", "hex_fix", "six_minmax_rot"})) {
     SCOPED_TRACE(name);
     const Airframe af = load_airframe(test::geometry(name));
     FastWorstCaseOptions o;

@@ -8,6 +8,7 @@
 #include "core/hover_dual_newton.hpp"
 #include "core/hover_problem.hpp"
 #include "core/orientation_grid.hpp"
+#include "sanitizer_sizes.hpp"
 #include "test_support.hpp"
 
 namespace momav {
@@ -47,8 +48,11 @@ void compare_with_ipopt(const Airframe& af, const HoverLimits& lim, const Orient
   }
 }
 
+// Under the sanitizers (sanitizer_sizes.hpp) a 120-degree grid: 16 instead of 49 orientations.
+std::string compare_grid() { return test::sized<std::string>("paper:60", "paper:120"); }
+
 TEST(HoverDualNewton, MatchesIpoptOnEveryPaperConfiguration) {
-  const OrientationGrid grid = make_grid("paper:60");
+  const OrientationGrid grid = make_grid(compare_grid());
   int bounded = 0, infeasible = 0;
   for (const char* name : kPaper) {
     const Airframe af = load_airframe(test::geometry(name));
@@ -66,7 +70,7 @@ TEST(HoverDualNewton, MatchesIpoptOnEveryPaperConfiguration) {
 }
 
 TEST(HoverDualNewton, UnidirectionalWithoutThrustLimitMatchesIpopt) {
-  const OrientationGrid grid = make_grid("paper:60");
+  const OrientationGrid grid = make_grid(compare_grid());
   int bounded = 0, infeasible = 0;
   for (const char* name : {"oct_fix", "cub_fix", "hex_fix"}) {
     const Airframe af = load_airframe(test::geometry(name));
