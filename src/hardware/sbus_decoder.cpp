@@ -2,18 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace momav::hw {
 
 SbusBytes encode_sbus_frame(const SbusFrame& f) {
   SbusBytes b{};
   b[0] = kSbusHeader;
+  // Channel c is bits c*11 .. c*11+10 of bytes 1..22, least significant bit
+  // first: shifted through an accumulator a byte at a time (the same bits as
+  // one bit at a time, with far fewer operations).
+  std::uint32_t acc = 0;
+  int bits = 0, byte = 1;
   for (int c = 0; c < kSbusChannels; ++c) {
-    const unsigned v = f.channels[c] & 0x7FFu;
-    for (int k = 0; k < 11; ++k) {
-      const int bit = c * 11 + k;
-      if (v & (1u << k)) b[1 + bit / 8] |= std::uint8_t(1u << (bit % 8));
-    }
+    acc |= std::uint32_t(f.channels[c] & 0x7FFu) << bits;
+    bits += 11;
+    for (; bits >= 8; bits -= 8, acc >>= 8) b[byte++] = std::uint8_t(acc & 0xFFu);
   }
   b[23] = std::uint8_t((f.ch17 ? 1 : 0) | (f.ch18 ? 2 : 0) | (f.frame_lost ? 4 : 0) | (f.failsafe ? 8 : 0));
   b[24] = kSbusFooter;
@@ -22,13 +26,13 @@ SbusBytes encode_sbus_frame(const SbusFrame& f) {
 
 bool decode_sbus_frame(const std::uint8_t* b, SbusFrame& out) {
   if (b[0] != kSbusHeader || b[24] != kSbusFooter) return false;
+  std::uint32_t acc = 0;  // bit layout: encode_sbus_frame
+  int bits = 0, byte = 1;
   for (int c = 0; c < kSbusChannels; ++c) {
-    unsigned v = 0;
-    for (int k = 0; k < 11; ++k) {
-      const int bit = c * 11 + k;
-      if (b[1 + bit / 8] & (1u << (bit % 8))) v |= 1u << k;
-    }
-    out.channels[c] = std::uint16_t(v);
+    for (; bits < 11; bits += 8) acc |= std::uint32_t(b[byte++]) << bits;
+    out.channels[c] = std::uint16_t(acc & 0x7FFu);
+    acc >>= 11;
+    bits -= 11;
   }
   out.ch17 = b[23] & 1;
   out.ch18 = b[23] & 2;
@@ -54,13 +58,21 @@ void SbusDecoder::resync() {
 
 int SbusDecoder::push(const std::uint8_t* data, std::size_t n) {
   int done = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t byte = data[i];
-    if (len_ == 0 && byte != kSbusHeader) {
-      ++discarded_;
-      continue;
+  std::size_t i = 0;
+  while (i < n) {
+    if (len_ == 0) {  // between frames: skip to the next header byte
+      const void* h = std::memchr(data + i, kSbusHeader, n - i);
+      const std::size_t at = h ? std::size_t(static_cast<const std::uint8_t*>(h) - data) : n;
+      discarded_ += long(at - i);
+      i = at;
+      if (i == n) break;
     }
-    buf_[len_++] = byte;
+    // Up to a whole candidate frame at once (the same as byte by byte: nothing
+    // is decided before 25 bytes are in).
+    const std::size_t take = std::min(n - i, std::size_t(kSbusFrameBytes - len_));
+    std::memcpy(buf_.data() + len_, data + i, take);
+    len_ += int(take);
+    i += take;
     while (len_ == kSbusFrameBytes) {
       SbusFrame f;
       if (decode_sbus_frame(buf_.data(), f)) {
