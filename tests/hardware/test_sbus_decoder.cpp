@@ -156,7 +156,8 @@ TEST(SbusDecoder, SplitFramesGarbageAndPartialFrames) {
     for (std::size_t k = 0; k < sent.size(); ++k) EXPECT_EQ(got[k], sent[k]) << "chunk " << chunk << " frame " << k;
     EXPECT_EQ(d.frames(), long(sent.size()));
     EXPECT_EQ(d.last_frame(), sent.back());
-    EXPECT_GT(d.discarded_bytes(), 0);
+    // Exactly the 6 + 11 + 40 bytes that were not part of a sent frame.
+    EXPECT_EQ(d.discarded_bytes(), 6 + 11 + 40) << "chunk " << chunk;
   }
 }
 
