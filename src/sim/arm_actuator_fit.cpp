@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "io/errors.hpp"
 #include "io/text_file.hpp"
@@ -18,15 +19,26 @@ ArmLog load_arm_log(const std::string& path) {
   return parse_arm_log(text, path);
 }
 
+namespace {
+// std::getline semantics on a string_view, without a stream per line or cell:
+// the next piece up to `delim` (dropped); false at the end when nothing is left
+// (so a trailing delimiter gives no empty last piece).
+bool next_piece(std::string_view& rest, char delim, std::string_view& piece) {
+  if (rest.empty()) return false;
+  const std::size_t e = rest.find(delim);
+  piece = rest.substr(0, e);
+  rest = e == std::string_view::npos ? std::string_view() : rest.substr(e + 1);
+  return true;
+}
+}  // namespace
+
 ArmLog parse_arm_log(const std::string& text, const std::string& path) {
-  std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line)) throw InputError(path, "", "empty file");
-  std::vector<std::string> cols;
+  std::string_view rest(text), line;
+  if (!next_piece(rest, '\n', line)) throw InputError(path, "", "empty file");
+  std::vector<std::string_view> cols;
   {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ';')) cols.push_back(c);
+    std::string_view cells = line, c;
+    while (next_piece(cells, ';', c)) cols.push_back(c);
   }
   int it = -1, ip = -1, is = -1;
   for (int k = 0; k < int(cols.size()); ++k) {
@@ -38,16 +50,18 @@ ArmLog parse_arm_log(const std::string& text, const std::string& path) {
   ArmLog log;
   int row = 1;
   double t0 = NAN;
-  while (std::getline(in, line)) {
+  std::vector<double> v;
+  std::string cell;  // NUL-terminated copy for strtod (which, like c_str(), stops at a NUL byte)
+  while (next_piece(rest, '\n', line)) {
     ++row;
     if (line.empty()) continue;
-    std::vector<double> v;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ';')) {
+    v.clear();
+    std::string_view cells = line, c;
+    while (next_piece(cells, ';', c)) {
+      cell.assign(c);
       char* end = nullptr;
-      v.push_back(std::strtod(c.c_str(), &end));
-      if (end == c.c_str()) v.back() = NAN;
+      v.push_back(std::strtod(cell.c_str(), &end));
+      if (end == cell.c_str()) v.back() = NAN;
     }
     if (int(v.size()) <= std::max({it, ip, is}) || !std::isfinite(v[it]) || !std::isfinite(v[ip]) ||
         !std::isfinite(v[is]))
