@@ -1,5 +1,7 @@
-// Min-max hover allocation by bisection on the common thrust cap with exact
-// dual-Newton feasibility decisions (see hover_minmax.hpp).
+// Min-max hover allocation: the fast path (the cone program of
+// hover_minmax_socp.hpp, falling back to the bisection) and the bisection on
+// the common thrust cap with exact dual-Newton feasibility decisions (see
+// hover_minmax.hpp).
 #include "core/hover_minmax.hpp"
 
 #include <Eigen/Dense>
@@ -7,6 +9,7 @@
 #include <cmath>
 
 #include "core/hover_dual_newton.hpp"
+#include "core/hover_minmax_socp.hpp"
 
 namespace momav {
 namespace {
@@ -38,6 +41,19 @@ double cap_lower_bound(const WrenchMap& map, const HoverLimits& limits, const Wr
 }  // namespace
 
 HoverResult solve_hover_minmax_fast(const WrenchMap& map, const HoverLimits& limits, const Wrench& target) {
+  if (minmax_fast_method() == MinMaxFastMethod::Socp) {
+    HoverResult r = solve_hover_minmax_socp(map, limits, target);
+    if (r.status != HoverStatus::SolverFailed) {
+      count_minmax_fast(true, false);
+      return r;
+    }
+  }
+  HoverResult r = solve_hover_minmax_bisection(map, limits, target);
+  count_minmax_fast(false, r.used_ipopt);
+  return r;
+}
+
+HoverResult solve_hover_minmax_bisection(const WrenchMap& map, const HoverLimits& limits, const Wrench& target) {
   // Upper bound: the least-squares allocation within the limits.
   HoverResult best;
   Vec6 lambda;

@@ -9,16 +9,24 @@
 // optimal maximum), so X1 is well defined too.
 //  * Ipopt, epigraph form (hover_minmax_ipopt.cpp):
 //      minimize s  subject to  A w = t,  |w_i|^2 <= s,  limits.
-//  * Fast exact path: bisection on the common cap c, each step an exact
-//    feasibility decision by the dual Newton solver (hover_dual_newton.hpp);
-//    the final cap is within 1e-10 (relative) of the optimum and feasible.
+//  * Fast path (solve_hover_minmax_fast): the second-order cone program
+//    solved by an interior-point method, then one capped least-squares solve
+//    (hover_minmax_socp.hpp), certified by weak duality to 1e-7 relative;
+//    where it cannot certify, the bisection below (counted,
+//    minmax_fast_counts()).
+//  * Bisection (solve_hover_minmax_bisection): on the common cap c, each step
+//    an exact feasibility decision by the dual Newton solver
+//    (hover_dual_newton.hpp); the final cap is within 1e-10 (relative) of the
+//    optimum and feasible.
 #include "core/hover_problem.hpp"
 
 namespace momav {
 
 HoverResult solve_hover_minmax_ipopt(const WrenchMap& map, const HoverLimits& limits, const Wrench& target,
                                      const DofVector* warm_start = nullptr);
-// Falls back to Ipopt when the dual solver cannot decide.
+// The cone program, else the bisection (set_minmax_fast_method chooses).
 HoverResult solve_hover_minmax_fast(const WrenchMap& map, const HoverLimits& limits, const Wrench& target);
+// Falls back to Ipopt when the dual solver cannot decide.
+HoverResult solve_hover_minmax_bisection(const WrenchMap& map, const HoverLimits& limits, const Wrench& target);
 
 }  // namespace momav
