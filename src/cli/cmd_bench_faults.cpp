@@ -10,6 +10,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/common.hpp"
 #include "core/airframe.hpp"
+#include "core/hover_minmax_socp.hpp"
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
 
@@ -20,6 +21,7 @@ struct Args {
   std::string geometry = "momav";
   std::string grid = "paper";
   std::string objective = "least-squares";
+  std::string minmax_solver = "socp";
   int threads = 0;
   bool no_margins = false;
   bool json = false;
@@ -32,6 +34,10 @@ void run(const Args& a) {
   if (a.objective == "minmax") opt.objective = HoverObjective::MinMax;
   else if (a.objective != "least-squares")
     throw InputError("", "--objective", "expected least-squares or minmax, got '" + a.objective + "'");
+  if (a.minmax_solver == "socp") set_minmax_fast_method(MinMaxFastMethod::Socp);
+  else if (a.minmax_solver == "bisection") set_minmax_fast_method(MinMaxFastMethod::Bisection);
+  else throw InputError("", "--minmax-solver", "expected socp or bisection, got '" + a.minmax_solver + "'");
+  reset_minmax_fast_counts();
   if (!af.mass_kg) throw InputError(af.source_file, "mass_kg", "missing (needed by the bench)");
   opt.mass_kg = *af.mass_kg;
   opt.file_limits = true;
@@ -48,6 +54,8 @@ void run(const Args& a) {
   const double target = opt.objective == HoverObjective::MinMax ? 30.0 : 2.0;
   std::size_t failures = 0;
   for (const auto& c : r.cases) failures += c.solver_failures;
+  const MinMaxFastCounts mc = minmax_fast_counts();
+  const bool mm = opt.objective == HoverObjective::MinMax;
   if (a.json) {
     print_json({{"name", af.name},
                 {"grid", grid.spec},
@@ -56,6 +64,10 @@ void run(const Args& a) {
                 {"orientations", grid.points.size()},
                 {"margins", opt.margins},
                 {"solver_failures", failures},
+                {"minmax_solver", mm ? a.minmax_solver : std::string("none")},
+                {"minmax_socp_certified", mc.socp},
+                {"minmax_bisection_fallbacks", mc.bisection_fallbacks},
+                {"minmax_ipopt_fallbacks", mc.ipopt_fallbacks},
                 {"wall_time_s", wall},
                 {"cpu_time_s", cpu},
                 {"target_s", target},
@@ -67,6 +79,9 @@ void run(const Args& a) {
         "failures; wall {:.3f} s (target {:.0f} s: {}), CPU {:.3f} s; {:.3g} cases x orientations/s\n",
         af.name, a.objective, r.cases.size(), grid.points.size(), failures, wall, target,
         wall <= target ? "met" : "MISSED", cpu, problems / wall);
+    if (mm)
+      std::cout << fmt::format("min-max solver {}: {} certified by the cone program, {} bisection fallbacks ({} ended in Ipopt)\n",
+                               a.minmax_solver, mc.socp, mc.bisection_fallbacks, mc.ipopt_fallbacks);
   }
 }
 
@@ -76,6 +91,8 @@ void setup(CLI::App& parent) {
   c->add_option("--geometry", args->geometry, "airframe (default momav, its mass and motor limits)")->capture_default_str();
   c->add_option("--grid", args->grid, "grid (default: the paper's)")->capture_default_str();
   c->add_option("--objective", args->objective, "least-squares | minmax")->capture_default_str();
+  c->add_option("--minmax-solver", args->minmax_solver, "socp (cone program, default) | bisection (the former method)")
+      ->capture_default_str();
   c->add_option("--threads", args->threads, "worker threads (0 = all cores)");
   c->add_flag("--no-margins", args->no_margins, "skip the control margins");
   c->add_flag("--json", args->json, "JSON on stdout");

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <iostream>
 
+#include "core/hover_minmax_socp.hpp"
 #include "analysis/worst_case.hpp"
 #include "analysis/worst_case_fast.hpp"
 #include "cli/command_registry.hpp"
@@ -20,6 +21,7 @@ struct Args {
   std::string metric = "X2";
   std::string objective = "least-squares";
   std::string solver = "auto";
+  std::string minmax_solver = "socp";
   std::string seed_grid = "paper";
   int direct_evaluations = 4000;
   std::string method = "fast";
@@ -33,6 +35,9 @@ void run(const Args& a) {
   else throw InputError("", "--metric", "expected X1 or X2, got '" + a.metric + "'");
   opt.objective = parse_hover_objective(a.objective, "--objective");
   opt.solver = parse_hover_solver(a.solver, "--solver", false);
+  if (a.minmax_solver == "socp") set_minmax_fast_method(MinMaxFastMethod::Socp);
+  else if (a.minmax_solver == "bisection") set_minmax_fast_method(MinMaxFastMethod::Bisection);
+  else throw InputError("", "--minmax-solver", "expected socp or bisection, got '" + a.minmax_solver + "'");
   if (a.direct_evaluations < 10 || a.direct_evaluations > 10000000)
     throw InputError("", "--direct-evaluations", "must be from 10 to 1e7");
   opt.seed_grid = a.seed_grid;
@@ -82,6 +87,9 @@ void setup(CLI::App& parent) {
   c->add_option("--metric", args->metric, "X1 | X2")->capture_default_str();
   c->add_option("--objective", args->objective, "least-squares (paper) | minmax")->capture_default_str();
   c->add_option("--solver", args->solver, "auto | ipopt (min-max objective)")->capture_default_str();
+  c->add_option("--minmax-solver", args->minmax_solver,
+                 "socp (cone program, default) | bisection (the former method): the min-max per-orientation solver")
+      ->capture_default_str();
   c->add_option("--seed-grid", args->seed_grid, "grid evaluated first (the result is never worse)")
       ->capture_default_str();
   c->add_option("--direct-evaluations", args->direct_evaluations, "DIRECT-L budget")->capture_default_str();

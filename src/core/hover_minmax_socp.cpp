@@ -188,7 +188,7 @@ class Socp {
         best_gap_ = rel_gap;
         best_s_ = s_, best_w_ = w_, best_y_ = y_, best_dobj_ = dobj;
         stalls = 0;
-      } else if (best_gap_ <= opt.stall_gap && ++stalls >= 2) {
+      } else if (best_gap_ <= opt.stall_gap && ++stalls >= 1) {
         break;
       }
       if (it == opt.max_iterations || !std::isfinite(gap) || !(s_ < 1e12)) break;
@@ -508,14 +508,13 @@ HoverResult solve_hover_minmax_socp(const WrenchMap& map, const HoverLimits& lim
     if (!s.converged) return r;
   }
   // Stage 2: least norm with every |f_i| capped just above the optimum. The
-  // capped problem degenerates as the cap approaches the optimum (the
-  // least-norm allocation moves like the square root of the distance): dual
-  // Newton converges reliably from 5e-8 above it (else once more from 1.5e-7),
-  // and from there, warm-started with that dual, at 1e-9 above it.
+  // capped problem degenerates as the cap approaches the optimum: dual Newton
+  // converges reliably from 5e-8 above it (else once more from 1.5e-7). The
+  // least-norm allocation moves like the square root of that distance (X1
+  // within ~2e-4; a further solve at 1e-9 would cost a third more time).
   const double lb = binding ? s.dual_objective : minmax_cap_lower_bound(map, limits, target, s.lambda);
   const double base = std::max({s.cap, map.thrust_magnitudes(s.w).maxCoeff(), lb});
   Vec6 lam;
-  bool have = false;
   for (const double delta : {5e-8, 1.5e-7}) {
     lam.setConstant(std::numeric_limits<double>::quiet_NaN());
     dn.cap = base * (1 + delta);
@@ -525,14 +524,7 @@ HoverResult solve_hover_minmax_socp(const WrenchMap& map, const HoverLimits& lim
     // Certificate: an exact allocation within kMinMaxSocpGap of the lower bound.
     if (!(s2.thrust.maxCoeff() <= lb * (1 + kMinMaxSocpGap))) break;
     r = std::move(s2);
-    have = true;
     break;
-  }
-  if (have) {
-    dn.cap = base * (1 + 1e-9);
-    HoverResult s3 = solve_hover_dual_newton(map, limits, target, dn, &lam);
-    iterations += s3.iterations;
-    if (s3.ok()) r = std::move(s3);
   }
   r.iterations = iterations;
   return r;

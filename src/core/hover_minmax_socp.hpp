@@ -18,11 +18,13 @@
 //  2. where a limit is below s_u the limited problem is decided first by the
 //     exact dual Newton solver with the limits (infeasible exactly as before),
 //     then the cone program is solved again with the limit cones;
-//  3. stage 2: ONE capped least-squares solve (dual Newton) at the cap just
-//     above the optimum: the least-norm allocation among the min-max optima;
+//  3. stage 2: ONE capped least-squares solve (dual Newton) at the cap 5e-8
+//     above the optimum (once more at 1.5e-7 when it does not converge): the
+//     least-norm allocation among the min-max optima (it moves like the square
+//     root of that distance: X1 good to ~2e-4, as with the bisection);
 //  4. certificate: the stage-2 allocation meets the hover wrench exactly (dual
 //     Newton tolerance) and its largest thrust is within kMinMaxSocpGap
-//     (relative, 1e-7) of a lower bound: the weak-duality bound of lambda
+//     (relative, 2e-7) of a lower bound: the weak-duality bound of lambda
 //     (lambda^T t / sum_i max_{unit set of arm i} (A_i^T lambda)^T w_i) without
 //     binding limits, the cone program's dual objective with them.
 // When any step fails (no convergence, no certificate) the result is

@@ -50,10 +50,10 @@ void expect_agrees(const WrenchMap& map, const HoverLimits& lim, const Wrench& t
   const double a = socp.thrust.maxCoeff(), b = bis.thrust.maxCoeff();
   EXPECT_NEAR(a, b, 1e-6 * b) << what;
   // Both are the least-norm allocation among the min-max optima at a cap just
-  // above the optimum (1e-9 here, ~1e-10 to 2e-7 for the bisection's last
+  // above the optimum (5e-8 here, ~1e-10 to 2e-7 for the bisection's last
   // feasible decision); it moves like the square root of that distance
-  // (sqrt(2e-7) ~ 4.5e-4): the same X1 within 5e-4.
-  EXPECT_NEAR(socp.thrust.sum(), bis.thrust.sum(), 5e-4 * bis.thrust.sum()) << what;
+  // (sqrt(2e-7) ~ 4.5e-4): the same X1 within 1e-3.
+  EXPECT_NEAR(socp.thrust.sum(), bis.thrust.sum(), 1e-3 * bis.thrust.sum()) << what;
   ++compared;
 }
 
@@ -151,9 +151,9 @@ TEST(HoverMinMaxSocp, ClosedFormOfMomavUpright) {
       const HoverResult r = solve_hover_minmax_socp(map, {}, W * hover(up));
       ASSERT_TRUE(r.ok());
       // The cap within the certified gap; each motor within the least-norm
-      // stage's square-root sensitivity (1e-9 above the optimum).
+      // stage's square-root sensitivity (5e-8 above the optimum).
       EXPECT_NEAR(r.thrust.maxCoeff(), W / sum_p, kMinMaxSocpGap * W / sum_p);
-      for (int i = 0; i < 6; ++i) EXPECT_NEAR(r.thrust(i), W / sum_p, 1e-4 * W / sum_p) << i;
+      for (int i = 0; i < 6; ++i) EXPECT_NEAR(r.thrust(i), W / sum_p, 1e-3 * W / sum_p) << i;
     }
   }
 }
