@@ -16,28 +16,6 @@ namespace {
 
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-// Weak-duality lower bound on the min-max cap: for any allocation A w = t,
-//   lambda^T t = sum_i (A_i^T lambda)^T w_i <= max_i |w_i| * sigma(lambda),
-// sigma(lambda) = sum_i max over the unit set of arm i of (A_i^T lambda)^T w_i
-// (|A_i^T lambda| for a rotating arm, |a_i^T lambda| for a fixed one,
-// max(0, a_i^T lambda) when it pushes only). Per-arm limits only shrink the
-// sets, so the bound holds with them too. Any lambda gives one; the duals of
-// the capped problems near the optimum give tight ones.
-double cap_lower_bound(const WrenchMap& map, const HoverLimits& limits, const Wrench& t, const Vec6& lambda) {
-  if (!lambda.allFinite()) return 0.0;
-  const double lt = lambda.dot(t);
-  if (!(lt > 0)) return 0.0;
-  const DofVector v = map.matrix().transpose() * lambda;
-  const Airframe& af = map.airframe();
-  double s = 0;
-  for (int i = 0; i < af.arm_count(); ++i) {
-    const int o = map.offset(i);
-    if (af.arms[std::size_t(i)].kind == ArmKind::Rotating) s += std::hypot(v(o), v(o + 1));
-    else s += limits.push_only(i) ? std::max(0.0, v(o)) : std::abs(v(o));
-  }
-  return s > 0 ? lt / s : std::numeric_limits<double>::infinity();
-}
-
 }  // namespace
 
 HoverResult solve_hover_minmax_fast(const WrenchMap& map, const HoverLimits& limits, const Wrench& target) {
@@ -76,8 +54,9 @@ HoverResult solve_hover_minmax_bisection(const WrenchMap& map, const HoverLimits
   int iterations = best.iterations;
   double hi = best.thrust.maxCoeff();
   // Lower bounds: |sum f_i| <= sum |f_i| <= N max |f_i|, and weak duality.
-  double lo = std::max({target.head<3>().norm() / double(map.arms()), cap_lower_bound(map, limits, target, lambda_ls),
-                        cap_lower_bound(map, limits, target, lambda)});
+  double lo = std::max({target.head<3>().norm() / double(map.arms()),
+                        minmax_cap_lower_bound(map, limits, target, lambda_ls),
+                        minmax_cap_lower_bound(map, limits, target, lambda)});
   lo = std::min(lo, hi);
   Vec6 lam_hi = lambda;
   DualNewtonOptions opt;
@@ -97,10 +76,10 @@ HoverResult solve_hover_minmax_bisection(const WrenchMap& map, const HoverLimits
       hi = std::min(opt.cap, r.thrust.maxCoeff());
       best = r;
       lam_hi = lam;
-      lo = std::max(lo, cap_lower_bound(map, limits, target, lam));
+      lo = std::max(lo, minmax_cap_lower_bound(map, limits, target, lam));
     } else {
       // Infeasible, or undecided: conservative (best stays feasible).
-      lo = std::max(opt.cap, r.status == HoverStatus::Infeasible ? cap_lower_bound(map, limits, target, cert) : 0.0);
+      lo = std::max(opt.cap, r.status == HoverStatus::Infeasible ? minmax_cap_lower_bound(map, limits, target, cert) : 0.0);
     }
     lo = std::min(lo, hi);
   }

@@ -441,6 +441,13 @@ std::atomic<long long> g_socp{0}, g_bisection{0}, g_ipopt{0};
 
 }  // namespace
 
+// Weak-duality lower bound on the min-max cap: for any allocation A w = t,
+//   lambda^T t = sum_i (A_i^T lambda)^T w_i <= max_i |w_i| * sigma(lambda),
+// sigma(lambda) = sum_i max over the unit set of arm i of (A_i^T lambda)^T w_i
+// (|A_i^T lambda| for a rotating arm, |a_i^T lambda| for a fixed one,
+// max(0, a_i^T lambda) when it pushes only). Per-arm limits only shrink the
+// sets, so the bound holds with them too. Any lambda gives one; the duals of
+// the capped problems near the optimum give tight ones.
 double minmax_cap_lower_bound(const WrenchMap& map, const HoverLimits& limits, const Wrench& t,
                               const Eigen::Matrix<double, 6, 1>& lambda) {
   if (!lambda.allFinite()) return 0.0;
