@@ -20,6 +20,7 @@
 #include "core/rotation.hpp"
 #include "io/errors.hpp"
 #include "io/interrupt.hpp"
+#include "io/worker_threads.hpp"
 #include "io/parallel_chunks.hpp"
 #include "io/progress.hpp"
 
@@ -325,13 +326,7 @@ FaultReport analyze_faults(const Airframe& af, const OrientationGrid& grid, cons
       progress.advance();
     }
   };
-  if (threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  io::run_workers(threads, worker);
   if (error) std::rethrow_exception(error);
   io::throw_if_interrupted();
   progress.finish();

@@ -16,6 +16,7 @@
 #include "flight/robustness_bench.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
+#include "io/worker_threads.hpp"
 #include "io/interrupt.hpp"
 #include "io/progress.hpp"
 #include "render/figure_canvas.hpp"
@@ -144,11 +145,7 @@ void run(const Args& a) {
     }
   };
   const auto w0 = std::chrono::steady_clock::now();
-  {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::min<int>(a.jobs, int(n_jobs)); ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  io::run_workers(std::min<int>(a.jobs, int(n_jobs)), worker);
   io::throw_if_interrupted();
   if (!error.empty()) throw InputError(error);
   progress.finish();

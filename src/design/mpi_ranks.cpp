@@ -12,6 +12,7 @@
 
 #include "io/errors.hpp"
 #include "io/interrupt.hpp"
+#include "io/worker_threads.hpp"
 
 #ifdef MOMAV_HAVE_MPI
 #define OMPI_SKIP_MPICXX 1  // the C API only
@@ -237,13 +238,7 @@ void Ranks::dynamic_for(int n, int threads, int chunk, const std::function<void(
     }
   };
   threads = std::clamp(threads, 1, chunks);
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  io::run_workers(threads, worker);
   if (error) std::rethrow_exception(error);
 #else
   (void)threads;
@@ -271,13 +266,7 @@ void parallel_for(int n, int threads, const std::function<void(int)>& f) {
       }
     }
   };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  io::run_workers(threads, worker);
   if (error) std::rethrow_exception(error);
 }
 

@@ -12,6 +12,7 @@
 
 #include "io/interrupt.hpp"
 #include "io/progress.hpp"
+#include "io/worker_threads.hpp"
 
 namespace momav::io {
 
@@ -30,13 +31,7 @@ void parallel_chunks(std::size_t n, int threads, std::size_t chunk, Progress& pr
       progress.advance(end - begin);
     }
   };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  run_workers(threads, worker);
   throw_if_interrupted();
   progress.finish();
 }
