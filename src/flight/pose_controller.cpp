@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <string>
 
 #include "io/errors.hpp"
 
@@ -29,6 +31,25 @@ PoseControllerGains gains_from(const YAML::Node& root, const std::string& path) 
   for (const char* part : {"orientation", "position"})
     if (pc[part] && !pc[part].IsNull() && !pc[part].IsMap())
       throw InputError(path, std::string("pose_controller.") + part, "expected a map of P, I, D and the integral limit");
+  // Unknown or non-scalar keys are errors, not ignored: a misspelt gain would
+  // otherwise fly with the default (found with fuzz_pose_controller_gains'
+  // complex keys, session 5).
+  auto known_keys = [&](const YAML::Node& map, const std::string& where, std::initializer_list<const char*> names) {
+    for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) throw InputError(path, where, "a key is not a plain name");
+      const std::string key = kv.first.Scalar();
+      bool ok = false;
+      for (const char* n : names) ok = ok || key == n;
+      if (!ok) throw InputError(path, where + "." + key, "unknown field");
+    }
+  };
+  known_keys(pc, "pose_controller",
+             {"orientation", "position", "integral_saturation_s", "integral_min_height_m", "max_force_N",
+              "max_torque_Nm", "acceleration_feedforward"});
+  if (pc["orientation"] && pc["orientation"].IsMap())
+    known_keys(pc["orientation"], "pose_controller.orientation", {"P", "I", "D", "integral_limit_Nm"});
+  if (pc["position"] && pc["position"].IsMap())
+    known_keys(pc["position"], "pose_controller.position", {"P", "I", "D", "integral_limit_N"});
   // An absent or empty orientation/position part keeps its defaults.
   // One number: absent keeps the default; otherwise finite and >= 0.
   auto read_number = [&](const YAML::Node& n, const std::string& field, double& into) {

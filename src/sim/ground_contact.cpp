@@ -24,6 +24,7 @@ std::optional<GroundContactParams> parse_ground_contact(const std::string& text,
   const YAML::Node g = root["ground_contact"];
   if (!g.IsMap()) throw InputError(file, "ground_contact", "expected a map");
   for (const auto& kv : g) {
+    if (!kv.first.IsScalar()) throw InputError(file, "ground_contact", "a key is not a plain name");
     const std::string k = kv.first.as<std::string>();
     if (k != "legs_m" && k != "stiffness_N_m" && k != "damping_N_s_m" && k != "friction")
       throw InputError(file, "ground_contact." + k, "unknown field");

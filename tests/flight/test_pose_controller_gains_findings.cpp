@@ -48,3 +48,24 @@ TEST(PoseControllerGainsFindings, KeptFuzzInputsAreRejectedCleanly) {
       "pose_controller_gains", [](const std::string& t) { parse_pose_controller_gains(t, "finding.yaml"); });
   EXPECT_GE(n, 1);
 }
+
+// A misspelt gain used to be ignored silently (the drone then flew with the
+// default); every key of the section and of its two parts is checked.
+TEST(PoseControllerGainsFindings, UnknownOrNonScalarKeysAreErrorsNotIgnored) {
+  EXPECT_EQ(field_of("pose_controller: {orientaton: {P: 2}}\n"), "pose_controller.orientaton");
+  EXPECT_EQ(field_of("pose_controller: {orientation: {p: 2}}\n"), "pose_controller.orientation.p");
+  EXPECT_EQ(field_of("pose_controller: {position: {integral_limit_Nm: 2}}\n"), "pose_controller.position.integral_limit_Nm");
+  EXPECT_EQ(field_of("pose_controller: {orientation: {integral_limit_N: 2}}\n"), "pose_controller.orientation.integral_limit_N");
+  EXPECT_EQ(field_of("pose_controller:\n  ? [P]\n  : 1\n"), "pose_controller");
+  EXPECT_EQ(field_of("pose_controller: {position: {? {P: 1} : 2}}\n"), "pose_controller.position");
+  // Every documented key still reads.
+  const PoseControllerGains g = parse_pose_controller_gains(
+      "pose_controller:\n  integral_saturation_s: 2\n  integral_min_height_m: 0.1\n  max_force_N: 9\n"
+      "  max_torque_Nm: 1.2\n  acceleration_feedforward: false\n"
+      "  orientation: {P: 1, I: 2, D: 3, integral_limit_Nm: 0.5}\n  position: {P: 4, I: 5, D: 6, integral_limit_N: 7}\n",
+      "af.yaml");
+  EXPECT_DOUBLE_EQ(g.max_force_N, 9);
+  EXPECT_DOUBLE_EQ(g.position.integral_limit, 7);
+  EXPECT_DOUBLE_EQ(g.orientation.integral_limit, 0.5);
+  EXPECT_FALSE(g.acceleration_feedforward);
+}

@@ -1,0 +1,97 @@
+// The `flight.setpoint_relaxation:` section of an airframe file
+// (flight/setpoint_relaxation.hpp, docs/faults.md): its own file, apart from the
+// relaxation itself, so the fuzz target fuzz_setpoint_relaxation links only the parser.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <string>
+
+#include "flight/setpoint_relaxation.hpp"
+#include "io/errors.hpp"
+
+namespace momav {
+namespace {
+
+SetpointRelaxationConfig config_from(const YAML::Node& root, const std::string& file) {
+  SetpointRelaxationConfig c;
+  if (!root || !root.IsMap()) return c;
+  const YAML::Node flight = root["flight"];
+  if (!flight || flight.IsNull()) return c;
+  if (!flight.IsMap()) throw InputError(file, "flight", "expected a mapping");
+  // `flight:` holds only this section: a misspelt name must not mean the defaults.
+  for (const auto& kv : flight) {
+    if (!kv.first.IsScalar()) throw InputError(file, "flight", "a key is not a plain name");
+    if (kv.first.Scalar() != "setpoint_relaxation") throw InputError(file, "flight." + kv.first.Scalar(), "unknown field");
+  }
+  const YAML::Node s = flight["setpoint_relaxation"];
+  if (!s || s.IsNull()) return c;
+  if (!s.IsMap()) throw InputError(file, "flight.setpoint_relaxation", "expected a mapping");
+  const std::pair<const char*, double*> keys[] = {{"thrust_reserve", &c.thrust_reserve},
+                                                  {"max_rate_rad_s", &c.max_rate_rad_s},
+                                                  {"check_period_s", &c.check_period_s},
+                                                  {"land_rate_m_s", &c.land_rate_m_s},
+                                                  {"max_acceleration_m_s2", &c.max_acceleration_m_s2},
+                                                  {"touchdown_gap_m", &c.touchdown_gap_m},
+                                                  {"touchdown_speed_m_s", &c.touchdown_speed_m_s},
+                                                  {"touchdown_hold_s", &c.touchdown_hold_s}};
+  for (const auto& kv : s) {
+    if (!kv.first.IsScalar()) throw InputError(file, "flight.setpoint_relaxation", "a key is not a plain name");
+    const std::string key = kv.first.as<std::string>();
+    const std::string field = "flight.setpoint_relaxation." + key;
+    try {
+      if (key == "enabled") {
+        c.enabled = kv.second.as<bool>();
+        continue;
+      }
+      if (key == "bisection_steps") {
+        c.bisection_steps = kv.second.as<int>();
+        if (c.bisection_steps < 1 || c.bisection_steps > 60) throw InputError(file, field, "must be from 1 to 60");
+        continue;
+      }
+      if (key == "checks_per_tick") {
+        c.checks_per_tick = kv.second.as<int>();
+        if (c.checks_per_tick < 1 || c.checks_per_tick > SetpointRelaxation::kSphere)
+          throw InputError(file, field, "must be from 1 to 128");
+        continue;
+      }
+      bool known = false;
+      for (const auto& [name, ptr] : keys) {
+        if (key != name) continue;
+        known = true;
+        const double v = kv.second.as<double>();
+        const bool reserve = ptr == &c.thrust_reserve;
+        if (!std::isfinite(v) || (reserve ? (v < 0 || v >= 1) : !(v > 0)))
+          throw InputError(file, field, reserve ? "must be from 0 to below 1" : "must be a positive number");
+        *ptr = v;
+      }
+      if (!known) throw InputError(file, field, "unknown key");
+    } catch (const YAML::Exception&) {
+      throw InputError(file, field, key == "enabled" ? "expected true or false" : "expected a number");
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+SetpointRelaxationConfig load_setpoint_relaxation_config(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("cannot read: ") + e.what());
+  }
+  return config_from(root, path);
+}
+
+SetpointRelaxationConfig parse_setpoint_relaxation_config(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(origin, "", std::string("cannot read: ") + e.what());
+  }
+  return config_from(root, origin);
+}
+
+}  // namespace momav
