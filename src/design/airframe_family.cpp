@@ -118,7 +118,10 @@ FamilySpec family_spec(const std::string& family, int arms, const FamilyOptions&
     const int n = options.symmetry == Symmetry::Central ? arms / 2 : arms;
     const bool rot = s.arm_type == ArmKind::Rotating;
     for (int k = 0; k < n; ++k) {
-      const double az = 360.0 * k / arms;
+      // The polygon's azimuths, wrapped into the search range [-180, 180]
+      // (240 deg is -120 deg: the same arm, but a default outside the range
+      // would start the local search from the clamped point instead).
+      const double az = std::remainder(360.0 * k / arms, 360.0);
       const double el = rot ? (k % 2 ? -kOctElevation : kOctElevation) : 0.0;
       add(s, fmt::format("az{}_deg", k), -180, 180, az, fmt::format("azimuth of arm {}", k));
       add(s, fmt::format("el{}_deg", k), -90, 90, el, fmt::format("elevation of arm {}", k));

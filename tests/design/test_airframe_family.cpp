@@ -124,3 +124,48 @@ TEST(AirframeFamily, BadInput) {
 
 }  // namespace
 }  // namespace momav::design
+
+namespace momav::design {
+namespace {
+
+// The search starts its first local search from the family default, clamped
+// into the search box: every default must lie inside its range (the free
+// families' polygon azimuths 360 k / N once ran to 360 (N-1)/N, outside
+// [-180, 180]). The default airframe is still the regular polygon: arm k at
+// azimuth 2 pi k / N in the horizontal projection.
+TEST(AirframeFamily, EveryDefaultLiesInsideItsSearchRangeAndIsThePolygon) {
+  for (const std::string& family : family_names())
+    for (int arms = 4; arms <= kMaxArms; ++arms)
+      for (int variant = 0; variant < 3; ++variant) {
+        const bool free = family == "rotating-free" || family == "fixed-free";
+        const bool rotating = family.rfind("rotating", 0) == 0;
+        FamilyOptions o;
+        if (variant == 1) {
+          if (!rotating) continue;
+          o.independent_axes = true;
+        }
+        if (variant == 2) {
+          if (!free || arms % 2) continue;
+          o.symmetry = Symmetry::Central;
+        }
+        SCOPED_TRACE(family + " " + std::to_string(arms) + " arms, variant " + std::to_string(variant));
+        const FamilySpec s = family_spec(family, arms, o);
+        for (const FamilyParameter& p : s.parameters) {
+          EXPECT_GE(p.default_value, p.lo) << p.name;
+          EXPECT_LE(p.default_value, p.hi) << p.name;
+        }
+        if (!free) continue;
+        const Airframe af = family_airframe_unchecked(s, s.defaults());
+        for (int k = 0; k < arms; ++k) {
+          const double a = 2 * M_PI * k / arms;
+          const Eigen::Vector3d d = af.arms[k].position_m;
+          const double h = std::hypot(d.x(), d.y());
+          ASSERT_GT(h, 0.1);
+          EXPECT_NEAR(d.x() / h, std::cos(a), 1e-12) << k;
+          EXPECT_NEAR(d.y() / h, std::sin(a), 1e-12) << k;
+        }
+      }
+}
+
+}  // namespace
+}  // namespace momav::design

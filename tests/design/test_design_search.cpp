@@ -4,6 +4,8 @@
 // the hand-written file.
 #include <gtest/gtest.h>
 
+#include <iomanip>
+
 #include <cmath>
 
 #include "analysis/efficiency.hpp"
@@ -126,7 +128,9 @@ TEST(DesignSearch, ResultRecheckedOnADenseSphere) {
   const double dense = dense_min_X2(r.airframe, HoverObjective::LeastSquares, 20000);
   EXPECT_LE(r.best.value, dense + 1e-9);  // the worst case lies below every sample
   EXPECT_GT(r.best.value, dense - 2e-3);
-  EXPECT_GE(r.best.value, 2.0 / 3.0 - 1e-9);  // it started at the octahedron
+  // It started at the octahedron (2/3); the fast worst case is good to a few
+  // 1e-9 (the octahedron built from azimuths -120, -60 gives 2/3 - 3.5e-9).
+  EXPECT_GE(r.best.value, 2.0 / 3.0 - 1e-8) << std::setprecision(17) << r.best.value;
 }
 
 TEST(DesignSearch, ConstraintsAndTheirBounds) {
