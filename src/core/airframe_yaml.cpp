@@ -10,6 +10,7 @@
 
 #include "core/airframe.hpp"
 #include "io/errors.hpp"
+#include "io/yaml_keys.hpp"
 #include "io/text_file.hpp"
 
 namespace momav {
@@ -67,12 +68,7 @@ double read_positive(const Ctx& c, const YAML::Node& node, const std::string& fi
 
 void check_keys(const Ctx& c, const YAML::Node& map, const std::set<std::string>& allowed,
                 const std::string& where) {
-  for (const auto& kv : map) {
-    if (!kv.first.IsScalar()) throw InputError(c.file, where, "a key is not a plain name");
-    const std::string key = kv.first.as<std::string>();
-    if (!allowed.count(key))
-      throw InputError(c.file, where.empty() ? key : where + "." + key, "unknown field");
-  }
+  io::check_yaml_keys(map, allowed, c.file, where);
 }
 
 // A unit vector orthogonal to the unit vector x (for rotating arms whose file

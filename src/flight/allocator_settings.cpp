@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/yaml_keys.hpp"
 #include "io/text_file.hpp"
 
 namespace momav {
@@ -72,9 +73,7 @@ AllocatorSettings parse_allocator_settings(const std::string& yaml_text, const s
   const YAML::Node node = root["allocator"];
   if (!node.IsMap()) throw InputError(origin, "allocator", "expected a mapping of settings");
   for (const auto& kv : node) {
-    // A complex key (`? [a]: 1`) would throw yaml-cpp's TypedBadConversion (fuzz_allocator_settings).
-    if (!kv.first.IsScalar()) throw InputError(origin, "allocator", "a key is not a plain name");
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = io::yaml_key(kv.first, origin, "allocator");
     const YAML::Node& v = kv.second;
     if (key == "uw") s.uw = number(origin, v, key);
     else if (key == "upw") s.upw = number(origin, v, key);

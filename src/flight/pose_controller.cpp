@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <string>
 
 #include "io/errors.hpp"
+#include "io/yaml_keys.hpp"
 
 namespace momav {
 
@@ -34,22 +34,14 @@ PoseControllerGains gains_from(const YAML::Node& root, const std::string& path) 
   // Unknown or non-scalar keys are errors, not ignored: a misspelt gain would
   // otherwise fly with the default (found with fuzz_pose_controller_gains'
   // complex keys, session 5).
-  auto known_keys = [&](const YAML::Node& map, const std::string& where, std::initializer_list<const char*> names) {
-    for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) throw InputError(path, where, "a key is not a plain name");
-      const std::string key = kv.first.Scalar();
-      bool ok = false;
-      for (const char* n : names) ok = ok || key == n;
-      if (!ok) throw InputError(path, where + "." + key, "unknown field");
-    }
-  };
-  known_keys(pc, "pose_controller",
-             {"orientation", "position", "integral_saturation_s", "integral_min_height_m", "max_force_N",
-              "max_torque_Nm", "acceleration_feedforward"});
+  io::check_yaml_keys(pc,
+                      {"orientation", "position", "integral_saturation_s", "integral_min_height_m", "max_force_N",
+                       "max_torque_Nm", "acceleration_feedforward"},
+                      path, "pose_controller");
   if (pc["orientation"] && pc["orientation"].IsMap())
-    known_keys(pc["orientation"], "pose_controller.orientation", {"P", "I", "D", "integral_limit_Nm"});
+    io::check_yaml_keys(pc["orientation"], {"P", "I", "D", "integral_limit_Nm"}, path, "pose_controller.orientation");
   if (pc["position"] && pc["position"].IsMap())
-    known_keys(pc["position"], "pose_controller.position", {"P", "I", "D", "integral_limit_N"});
+    io::check_yaml_keys(pc["position"], {"P", "I", "D", "integral_limit_N"}, path, "pose_controller.position");
   // An absent or empty orientation/position part keeps its defaults.
   // One number: absent keeps the default; otherwise finite and >= 0.
   auto read_number = [&](const YAML::Node& n, const std::string& field, double& into) {

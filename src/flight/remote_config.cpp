@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/yaml_keys.hpp"
 #include "io/text_file.hpp"
 
 namespace momav {
@@ -34,11 +35,7 @@ struct Reader {
 
   void keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where) const {
     if (!map.IsMap()) throw InputError(file, where, "expected a map");
-    for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) throw InputError(file, where, "a key is not a plain name");
-      const std::string k = kv.first.as<std::string>();
-      if (!allowed.count(k)) throw InputError(file, where.empty() ? k : where + "." + k, "unknown field");
-    }
+    io::check_yaml_keys(map, allowed, file, where);
   }
   double number(const YAML::Node& n, const std::string& field) const {
     if (!n.IsScalar()) throw InputError(file, field, "expected a number");

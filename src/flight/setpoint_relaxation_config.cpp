@@ -8,6 +8,7 @@
 
 #include "flight/setpoint_relaxation.hpp"
 #include "io/errors.hpp"
+#include "io/yaml_keys.hpp"
 
 namespace momav {
 namespace {
@@ -19,10 +20,7 @@ SetpointRelaxationConfig config_from(const YAML::Node& root, const std::string& 
   if (!flight || flight.IsNull()) return c;
   if (!flight.IsMap()) throw InputError(file, "flight", "expected a mapping");
   // `flight:` holds only this section: a misspelt name must not mean the defaults.
-  for (const auto& kv : flight) {
-    if (!kv.first.IsScalar()) throw InputError(file, "flight", "a key is not a plain name");
-    if (kv.first.Scalar() != "setpoint_relaxation") throw InputError(file, "flight." + kv.first.Scalar(), "unknown field");
-  }
+  io::check_yaml_keys(flight, {"setpoint_relaxation"}, file, "flight");
   const YAML::Node s = flight["setpoint_relaxation"];
   if (!s || s.IsNull()) return c;
   if (!s.IsMap()) throw InputError(file, "flight.setpoint_relaxation", "expected a mapping");
@@ -35,8 +33,7 @@ SetpointRelaxationConfig config_from(const YAML::Node& root, const std::string& 
                                                   {"touchdown_speed_m_s", &c.touchdown_speed_m_s},
                                                   {"touchdown_hold_s", &c.touchdown_hold_s}};
   for (const auto& kv : s) {
-    if (!kv.first.IsScalar()) throw InputError(file, "flight.setpoint_relaxation", "a key is not a plain name");
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = io::yaml_key(kv.first, file, "flight.setpoint_relaxation");
     const std::string field = "flight.setpoint_relaxation." + key;
     try {
       if (key == "enabled") {

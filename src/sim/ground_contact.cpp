@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/yaml_keys.hpp"
 #include "io/text_file.hpp"
 
 namespace momav::sim {
@@ -23,12 +24,7 @@ std::optional<GroundContactParams> parse_ground_contact(const std::string& text,
   if (!root.IsMap() || !root["ground_contact"]) return std::nullopt;
   const YAML::Node g = root["ground_contact"];
   if (!g.IsMap()) throw InputError(file, "ground_contact", "expected a map");
-  for (const auto& kv : g) {
-    if (!kv.first.IsScalar()) throw InputError(file, "ground_contact", "a key is not a plain name");
-    const std::string k = kv.first.as<std::string>();
-    if (k != "legs_m" && k != "stiffness_N_m" && k != "damping_N_s_m" && k != "friction")
-      throw InputError(file, "ground_contact." + k, "unknown field");
-  }
+  io::check_yaml_keys(g, {"legs_m", "stiffness_N_m", "damping_N_s_m", "friction"}, file, "ground_contact");
   GroundContactParams p;
   auto number = [&](const YAML::Node& n, const std::string& f) {
     double x;
