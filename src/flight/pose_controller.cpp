@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 #include "io/yaml_keys.hpp"
 
 namespace momav {
@@ -94,13 +95,7 @@ PoseControllerGains gains_checked(const YAML::Node& root, const std::string& pat
 }  // namespace
 
 PoseControllerGains load_pose_controller_gains(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", std::string("cannot read: ") + e.what());
-  }
-  return gains_checked(root, path);
+  return parse_pose_controller_gains(io::read_text_file(path, "airframe file"), path);
 }
 
 PoseControllerGains parse_pose_controller_gains(const std::string& yaml_text, const std::string& origin) {

@@ -8,6 +8,7 @@
 
 #include "flight/setpoint_relaxation.hpp"
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 #include "io/yaml_keys.hpp"
 
 namespace momav {
@@ -72,13 +73,7 @@ SetpointRelaxationConfig config_from(const YAML::Node& root, const std::string& 
 }  // namespace
 
 SetpointRelaxationConfig load_setpoint_relaxation_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", std::string("cannot read: ") + e.what());
-  }
-  return config_from(root, path);
+  return parse_setpoint_relaxation_config(io::read_text_file(path, "airframe file"), path);
 }
 
 SetpointRelaxationConfig parse_setpoint_relaxation_config(const std::string& text, const std::string& origin) {
