@@ -327,14 +327,21 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
   res.dynamic_ranks = R > 1 && ranks.has_shared_counter();
   res.cooperative_local = cooperative(S);
   res.cooperative_verify = cooperative(S + std::min(M, 4));
-  if (res.cooperative_local) {  // every rank computes the same out
-    for (int s = 0; s < S; ++s) run_start(s, &team);
-    end_of_work();
-  } else {
-    ranks.dynamic_for(S, res.threads, 1, [&](int s) { run_start(s, nullptr); });
-    end_of_work();
-    ranks.sum(out);
-  }
+  // Items 0..n-1 of a phase into `result`: one after the other with each
+  // spread over the team (every rank then computes the same result), or
+  // handed out whole over ranks and threads and summed.
+  auto run_phase = [&](int n, bool together, const std::function<void(int, const WorstCaseSplit*)>& item,
+                       std::vector<double>& result) {
+    if (together) {
+      for (int i = 0; i < n; ++i) item(i, &team);
+      end_of_work();
+    } else {
+      ranks.dynamic_for(n, res.threads, 1, [&](int i) { item(i, nullptr); });
+      end_of_work();
+      ranks.sum(result);
+    }
+  };
+  run_phase(S, res.cooperative_local, run_start, out);
   progress.finish();
   next_phase(res.local_s);
 
@@ -372,14 +379,7 @@ DesignResult run_design(const DesignOptions& opt, const Ranks& ranks) {
     o[3] = w.min, o[4] = w.up_body.x(), o[5] = w.up_body.y(), o[6] = w.up_body.z();
     o[7] = w.roll_deg, o[8] = w.pitch_deg, o[9] = w.grid_min, o[10] = double(w.evaluations), o[11] = double(w.failures);
   };
-  if (res.cooperative_verify) {  // every rank computes the same fin
-    for (int k = 0; k < nf; ++k) verify(k, &team);
-    end_of_work();
-  } else {
-    ranks.dynamic_for(nf, res.threads, 1, [&](int k) { verify(k, nullptr); });
-    end_of_work();
-    ranks.sum(fin);
-  }
+  run_phase(nf, res.cooperative_verify, verify, fin);
   next_phase(res.verify_s);
   std::vector<CandidateValue> checked(nf);
   std::vector<WorstCaseResult> worst(nf);
