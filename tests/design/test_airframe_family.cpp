@@ -122,12 +122,6 @@ TEST(AirframeFamily, BadInput) {
   EXPECT_THROW(build_family_airframe(s, family_values(s, {{"tilt_deg", 0}})), InputError);
 }
 
-}  // namespace
-}  // namespace momav::design
-
-namespace momav::design {
-namespace {
-
 // The search starts its first local search from the family default, clamped
 // into the search box: every default must lie inside its range (the free
 // families' polygon azimuths 360 k / N once ran to 360 (N-1)/N, outside

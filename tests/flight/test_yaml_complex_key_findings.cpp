@@ -76,12 +76,6 @@ TEST(YamlComplexKeyFindings, KeptFuzzInputsAreRejectedCleanly) {
   EXPECT_GE(n, 1);
 }
 
-}  // namespace
-}  // namespace momav
-
-namespace momav {
-namespace {
-
 // `flight:` has one section; a misspelt one used to mean the defaults silently.
 TEST(YamlComplexKeyFindings, MisspeltFlightSectionIsAnError) {
   try {
