@@ -4,7 +4,7 @@
 #include "core/hover_option_names.hpp"
 #include "io/errors.hpp"
 
-namespace momav {
+namespace momav::analysis {
 
 const char* to_string(WorstCaseMethod m) { return m == WorstCaseMethod::Search ? "search" : "fast"; }
 
@@ -49,4 +49,4 @@ nlohmann::json worst_case_json(const Airframe& af, const WorstCaseOptions& opt, 
           {"failures", r.failures}};
 }
 
-}  // namespace momav
+}  // namespace momav::analysis

@@ -10,7 +10,7 @@
 #include "analysis/worst_case.hpp"
 #include "core/airframe.hpp"
 
-namespace momav {
+namespace momav::analysis {
 
 enum class WorstCaseMethod { Fast, Search };
 const char* to_string(WorstCaseMethod m);  // "fast" | "search"
@@ -32,4 +32,4 @@ WorstCaseRun run_worst_case(const Airframe& af, const WorstCaseOptions& opt, Wor
 // evaluations, seed_grid, grid_min, failures.
 nlohmann::json worst_case_json(const Airframe& af, const WorstCaseOptions& opt, const WorstCaseRun& run);
 
-}  // namespace momav
+}  // namespace momav::analysis

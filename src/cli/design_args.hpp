@@ -23,7 +23,7 @@ namespace momav::cli {
 // The airframe file `momav family --out` / `momav design --out` write: the
 // arms plus what flight needs (design/flight_defaults.hpp, scaled from the
 // reference airframe `reference`), each default used said on stderr.
-inline std::string flyable_airframe_yaml(Airframe af, const std::string& comment, const std::string& reference,
+inline std::string flyable_airframe_yaml(core::Airframe af, const std::string& comment, const std::string& reference,
                                          const char* command) {
   const design::FlightDefaults d =
       design::complete_for_flight(af, io::resolve_data_file(reference, "geometries", ".yaml"));
@@ -31,10 +31,10 @@ inline std::string flyable_airframe_yaml(Airframe af, const std::string& comment
   return airframe_yaml(af, comment) + d.sections_yaml;
 }
 
-inline WorstMetric parse_worst_metric(const std::string& m) { return momav::parse_worst_metric(m, "--metric"); }
-inline const char* metric_name(WorstMetric m) { return to_string(m); }
+inline analysis::WorstMetric parse_worst_metric(const std::string& m) { return analysis::parse_worst_metric(m, "--metric"); }
+inline const char* metric_name(analysis::WorstMetric m) { return analysis::to_string(m); }
 
-inline HoverObjective parse_objective(const std::string& o) { return parse_hover_objective(o, "--objective"); }
+inline core::HoverObjective parse_objective(const std::string& o) { return core::parse_hover_objective(o, "--objective"); }
 
 inline design::Symmetry parse_symmetry(const std::string& s) {
   if (s == "none") return design::Symmetry::None;

@@ -27,9 +27,11 @@ namespace YAML {
 class Node;
 }
 
-namespace momav {
-
+namespace momav::core {
 struct AirframeFile;
+}
+
+namespace momav::flight {
 
 struct PidGains {
   double P = 0, I = 0, D = 0, integral_limit = 0;
@@ -110,4 +112,4 @@ class PoseController {
 // Rotation vector (axis * angle, angle in [0, pi]) of a unit quaternion.
 Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q);
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -12,7 +12,7 @@
 #include "io/text_file.hpp"
 #include "io/yaml_keys.hpp"
 
-namespace momav {
+namespace momav::flight {
 namespace {
 
 SetpointRelaxationConfig config_from(const YAML::Node& flight, const std::string& file) {
@@ -95,4 +95,4 @@ SetpointRelaxationConfig parse_setpoint_relaxation_config(const std::string& tex
   return parse_flight_section(doc["flight"], origin);
 }
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -27,7 +27,7 @@ namespace YAML {
 class Node;
 }
 
-namespace momav {
+namespace momav::core {
 struct AirframeFile;
 }
 

@@ -15,6 +15,8 @@
 #include "render/map_sampler.hpp"
 
 namespace momav::render {
+using namespace momav::core;
+using namespace momav::analysis;
 
 FaultFigureLayout fault_figure_layout(int cases) {
   FaultFigureLayout L;

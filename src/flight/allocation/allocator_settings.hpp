@@ -9,9 +9,11 @@ namespace YAML {
 class Node;
 }
 
-namespace momav {
-
+namespace momav::core {
 struct AirframeFile;
+}
+
+namespace momav::flight {
 
 // Which SQP iteration is run (docs/allocator.md says what "guarded" changes).
 enum class SqpVariant {
@@ -57,4 +59,4 @@ AllocatorSettings load_allocator_settings(const std::string& path);
 // Range checks shared by the loader and programmatic use; throws InputError.
 void validate_allocator_settings(const AllocatorSettings& s, const std::string& origin = "");
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -14,7 +14,7 @@
 
 #include "flight/operator/remote_config.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 struct RadioFrame {
   std::array<double, 16> value{};  // normalised to [0, 1]
@@ -61,4 +61,4 @@ class RadioSource {
   virtual const char* name() const = 0;
 };
 
-}  // namespace momav
+}  // namespace momav::flight
