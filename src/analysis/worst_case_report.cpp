@@ -5,6 +5,7 @@
 #include "io/errors.hpp"
 
 namespace momav::analysis {
+using namespace momav::core;
 
 const char* to_string(WorstCaseMethod m) { return m == WorstCaseMethod::Search ? "search" : "fast"; }
 

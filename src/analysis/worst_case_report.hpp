@@ -26,10 +26,10 @@ struct WorstCaseRun {
 void validate_worst_case_options(const WorstCaseOptions& opt);
 
 // The worst case of `af` by `method` (fast only with solver auto; otherwise the search).
-WorstCaseRun run_worst_case(const Airframe& af, const WorstCaseOptions& opt, WorstCaseMethod method);
+WorstCaseRun run_worst_case(const core::Airframe& af, const WorstCaseOptions& opt, WorstCaseMethod method);
 
 // name, file, metric, objective, min, roll_deg, pitch_deg, gravity_body,
 // evaluations, seed_grid, grid_min, failures.
-nlohmann::json worst_case_json(const Airframe& af, const WorstCaseOptions& opt, const WorstCaseRun& run);
+nlohmann::json worst_case_json(const core::Airframe& af, const WorstCaseOptions& opt, const WorstCaseRun& run);
 
 }  // namespace momav::analysis

@@ -15,6 +15,7 @@
 #include "io/errors.hpp"
 
 namespace momav::cli {
+using namespace momav::core;
 using namespace momav::flight;
 using namespace momav::simulation;
 namespace {

@@ -19,6 +19,7 @@
 #include "monitor/telemetry_receiver.hpp"
 
 namespace momav::cli {
+using namespace momav::flight;
 using namespace momav::core;
 namespace {
 

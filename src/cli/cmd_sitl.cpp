@@ -26,6 +26,7 @@
 #include "io/interrupt.hpp"
 
 namespace momav::cli {
+using namespace momav::flight;
 namespace {
 
 struct Args {

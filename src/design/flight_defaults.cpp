@@ -9,6 +9,7 @@
 #include "io/text_file.hpp"
 
 namespace momav::design {
+using namespace momav::core;
 namespace {
 
 // sum_i (|r_i|^2 1 - r_i r_i^T) over the arms (unit point masses), diagonal.

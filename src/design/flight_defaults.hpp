@@ -38,6 +38,6 @@ struct FlightDefaults {
 // Completes `af` (motor, spin, mass, inertia) and returns the sections to
 // append. Throws InputError naming the reference file when it lacks what is
 // needed (mass_kg, inertia_kg_m2, ground_contact.legs_m, ...).
-FlightDefaults complete_for_flight(Airframe& af, const std::string& reference_path);
+FlightDefaults complete_for_flight(core::Airframe& af, const std::string& reference_path);
 
 }  // namespace momav::design

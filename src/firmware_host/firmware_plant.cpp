@@ -6,6 +6,7 @@
 #include "sizing/motor_model.hpp"
 
 namespace momav::fw {
+using namespace momav::core;
 namespace {
 const Airframe& checked(const Airframe& a) {
   if (a.arm_count() != hw::kMomavArms || !a.all_rotating())
@@ -38,7 +39,7 @@ FirmwarePlant::FirmwarePlant(const Airframe& airframe, const hw::HardwareConfig&
   }
   body_.state() = o.initial;
   if (o.ground) ground_ = std::make_unique<plant::GroundContact>(*o.ground, *airframe.mass_kg, airframe.gravity_m_s2);
-  for (int i = 0; i < hw::kMomavArms; ++i) motors_[i] = plant::MotorModel(opts_.motor);
+  for (int i = 0; i < hw::kMomavArms; ++i) motors_[i] = plant::SimulatedMotor(opts_.motor);
   for (int s = 0; s < hw::kMomavArms; ++s) slot_of_motor_[wiring.motor_slot_arms[s]] = s;
   for (int k = 0; k < hw::kArmControllers; ++k)
     for (int s = 0; s < 2; ++s) {

@@ -15,7 +15,7 @@
 #include "hardware/hardware_config.hpp"
 #include "plant/ground_contact.hpp"
 #include "plant/momav_plant.hpp"
-#include "plant/motor_model.hpp"
+#include "plant/simulated_motor.hpp"
 #include "plant/rigid_body.hpp"
 
 namespace momav::fw {
@@ -24,7 +24,7 @@ class FirmwarePlant {
  public:
   // plant: physics step, motors, battery, initial state, ground (as MomavPlant);
   // its `arm` (delay-and-rate) parameters are not used: the arms are the rig's.
-  FirmwarePlant(const Airframe& airframe, const hw::HardwareConfig& wiring, plant::PlantOptions plant,
+  FirmwarePlant(const core::Airframe& airframe, const hw::HardwareConfig& wiring, plant::PlantOptions plant,
                 FirmwareRigOptions rig);
   ~FirmwarePlant();
   FirmwarePlant(const FirmwarePlant&) = delete;
@@ -38,20 +38,20 @@ class FirmwarePlant {
   plant::RigidBodyState& mutable_state() { return body_.state(); }
   const plant::GroundContact* ground() const { return ground_.get(); }
   double arm_angle_rad(int arm) const;
-  const plant::MotorModel& motor(int arm) const { return motors_[arm]; }
+  const plant::SimulatedMotor& motor(int arm) const { return motors_[arm]; }
   int motor_slot(int arm) const { return slot_of_motor_[arm]; }
   double battery_voltage_V() const { return battery_V_; }
   void set_battery_voltage(double v) { opts_.battery_open_circuit_V = v; }
 
  private:
   void update_telemetry();
-  const Airframe& af_;
+  const core::Airframe& af_;
   hw::HardwareConfig wiring_;
   plant::PlantOptions opts_;
   std::unique_ptr<sizing::MotorModel> fitted_;
   plant::RigidBody body_;
   FirmwareRig rig_;
-  std::array<plant::MotorModel, hw::kMomavArms> motors_;
+  std::array<plant::SimulatedMotor, hw::kMomavArms> motors_;
   std::array<int, hw::kMomavArms> slot_of_motor_{};
   std::array<std::array<int, 2>, hw::kMomavArms> arm_slot_{};
   std::unique_ptr<plant::GroundContact> ground_;

@@ -12,6 +12,7 @@
 #include "io/yaml_keys.hpp"
 
 namespace momav::flight {
+using namespace momav::core;
 
 Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q_in) {
   Eigen::Quaterniond q = q_in;

@@ -52,7 +52,7 @@ struct PoseControllerGains {
 // software's values). Throws InputError naming `origin` and the field.
 PoseControllerGains parse_pose_controller_section(const YAML::Node& node, const std::string& origin);
 // The section of an airframe file already read (core/airframe_file.hpp).
-PoseControllerGains pose_controller_gains(const AirframeFile& file);
+PoseControllerGains pose_controller_gains(const core::AirframeFile& file);
 // The same from YAML text already in memory (fuzzing, tests); `origin` names it in messages.
 PoseControllerGains parse_pose_controller_gains(const std::string& yaml_text, const std::string& origin);
 // The same from a file read for nothing else.

@@ -74,7 +74,7 @@ struct SetpointRelaxationConfig {
 // From the `flight:` section node (undefined when absent):
 SetpointRelaxationConfig parse_flight_section(const YAML::Node& flight, const std::string& origin);
 // From an airframe file already read (core/airframe_file.hpp):
-SetpointRelaxationConfig setpoint_relaxation_config(const AirframeFile& file);
+SetpointRelaxationConfig setpoint_relaxation_config(const core::AirframeFile& file);
 // From YAML text (fuzz_setpoint_relaxation) or a file read for nothing else:
 SetpointRelaxationConfig load_setpoint_relaxation_config(const std::string& airframe_path);
 SetpointRelaxationConfig parse_setpoint_relaxation_config(const std::string& yaml_text, const std::string& origin);

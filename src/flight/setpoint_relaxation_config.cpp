@@ -13,6 +13,7 @@
 #include "io/yaml_keys.hpp"
 
 namespace momav::flight {
+using namespace momav::core;
 namespace {
 
 SetpointRelaxationConfig config_from(const YAML::Node& flight, const std::string& file) {

@@ -44,7 +44,7 @@ struct FlyableAirframe {
 };
 // Checks that the airframe of a file already read can fly: mass_kg present
 // (InputError naming the file and field otherwise).
-FlyableAirframe flyable_airframe(const AirframeFile& file);
+FlyableAirframe flyable_airframe(const core::AirframeFile& file);
 // Reads `path` once and checks it as above.
 FlyableAirframe load_flyable_airframe(const std::string& path);
 

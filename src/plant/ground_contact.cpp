@@ -14,6 +14,7 @@
 #include "io/text_file.hpp"
 
 namespace momav::plant {
+using namespace momav::core;
 
 std::optional<GroundContactParams> parse_ground_contact_section(const YAML::Node& g, const std::string& file) {
   if (!g) return std::nullopt;

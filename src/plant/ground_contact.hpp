@@ -43,7 +43,7 @@ struct GroundContactParams {
 // From the section node (undefined when absent):
 std::optional<GroundContactParams> parse_ground_contact_section(const YAML::Node& node, const std::string& filename);
 // From an airframe file already read (core/airframe_file.hpp):
-std::optional<GroundContactParams> ground_contact(const AirframeFile& file);
+std::optional<GroundContactParams> ground_contact(const core::AirframeFile& file);
 // From YAML text (fuzz_ground_contact) or a file read for nothing else:
 std::optional<GroundContactParams> load_ground_contact(const std::string& airframe_path);
 std::optional<GroundContactParams> parse_ground_contact(const std::string& yaml_text, const std::string& filename);

@@ -61,7 +61,7 @@ RgbaImage render_airframe(const core::Airframe& af, const RenderOptions& opt);
 struct KeyBox {
   int x = 0, y = 0, w = 0, h = 0;
 };
-KeyBox draw_render_key(RgbaImage& img, const Airframe& af, bool body_axes);
+KeyBox draw_render_key(RgbaImage& img, const core::Airframe& af, bool body_axes);
 
 // Colors of the propeller discs by spin sign s_i.
 inline constexpr Rgb kSpinPositiveColor{0.95, 0.55, 0.10};  // s = +1: orange

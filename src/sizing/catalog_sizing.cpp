@@ -10,6 +10,7 @@
 #include "sizing/sizing.hpp"
 
 namespace momav::sizing {
+using namespace momav::core;
 namespace {
 
 struct Group {

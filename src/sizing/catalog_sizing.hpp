@@ -63,15 +63,15 @@ struct CatalogRanking {
   std::vector<std::string> warnings;
 };
 
-CatalogRanking rank_catalog(const Airframe& af, const HoverEnvelope& env, const std::vector<MotorModel>& catalog,
+CatalogRanking rank_catalog(const core::Airframe& af, const HoverEnvelope& env, const std::vector<MotorModel>& catalog,
                             const CatalogSizingInput& in);
 
 // Mean over the sphere orientations of the largest motor thrust, in units of the weight.
 double mean_max_thrust_per_weight(const HoverEnvelope& env);
 
-nlohmann::json ranking_json(const CatalogRanking& r, const Airframe& af, const HoverEnvelope& env,
+nlohmann::json ranking_json(const CatalogRanking& r, const core::Airframe& af, const HoverEnvelope& env,
                             const CatalogSizingInput& in);
-std::string ranking_table(const CatalogRanking& r, const Airframe& af, const HoverEnvelope& env,
+std::string ranking_table(const CatalogRanking& r, const core::Airframe& af, const HoverEnvelope& env,
                           const CatalogSizingInput& in, std::size_t max_rows = 0);
 
 }  // namespace momav::sizing

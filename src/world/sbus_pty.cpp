@@ -12,6 +12,7 @@
 #include "io/errors.hpp"
 
 namespace momav::world {
+using namespace momav::flight;
 
 SbusPty::SbusPty(const RemoteScript& s, double raw_min, double raw_max, double period)
     : s_(s), raw_min_(raw_min), raw_max_(raw_max), period_(period) {

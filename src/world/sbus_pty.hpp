@@ -16,7 +16,7 @@ class SbusPty {
  public:
   // Opens the pseudo-terminal (InputError when it cannot). raw_min/raw_max:
   // the raw SBUS values of channel value 0 and 1 (the remote file's).
-  SbusPty(const RemoteScript& script, double raw_min, double raw_max, double frame_period_s = 0.014);
+  SbusPty(const flight::RemoteScript& script, double raw_min, double raw_max, double frame_period_s = 0.014);
   ~SbusPty();
   SbusPty(const SbusPty&) = delete;
   SbusPty& operator=(const SbusPty&) = delete;
@@ -27,7 +27,7 @@ class SbusPty {
   long frames() const { return frames_; }
 
  private:
-  const RemoteScript& s_;
+  const flight::RemoteScript& s_;
   double raw_min_, raw_max_, period_;
   int master_ = -1;
   std::string slave_;

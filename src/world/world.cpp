@@ -27,6 +27,8 @@
 #include "world/sbus_pty.hpp"
 
 namespace momav::world {
+using namespace momav::core;
+using namespace momav::flight;
 
 void parse_udp_url(const std::string& url, const std::string& flag, std::string& host, int& port) {
   const std::string pre = "udp://";

@@ -11,6 +11,9 @@
 #include "io/errors.hpp"
 #include "test_support.hpp"
 
+using namespace momav::core;
+using namespace momav::analysis;
+
 namespace momav {
 namespace {
 

@@ -9,6 +9,8 @@
 #include "io/errors.hpp"
 #include "test_support.hpp"
 
+using namespace momav::core;
+
 namespace momav {
 namespace {
 

@@ -12,6 +12,8 @@
 #include "io/errors.hpp"
 #include "test_support.hpp"
 
+using namespace momav::core;
+
 namespace momav {
 namespace {
 

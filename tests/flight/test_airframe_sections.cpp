@@ -14,6 +14,9 @@
 #include "io/text_file.hpp"
 #include "test_support.hpp"
 
+using namespace momav::core;
+using namespace momav::flight;
+
 namespace momav {
 namespace {
 

@@ -7,10 +7,12 @@
 
 #include "flight/onboard_flight.hpp"
 
-using momav::StdinCommand;
+using namespace momav::flight;
+
+using momav::flight::StdinCommand;
 
 namespace {
-StdinCommand parse(const char* s) { return momav::parse_stdin_command(s, std::strlen(s)); }
+StdinCommand parse(const char* s) { return momav::flight::parse_stdin_command(s, std::strlen(s)); }
 }  // namespace
 
 TEST(StdinCommand, WholeWordsInAnyCase) {

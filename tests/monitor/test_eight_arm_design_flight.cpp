@@ -17,6 +17,7 @@
 #include "test_support.hpp"
 
 using namespace momav;
+using namespace momav::core;
 using momav::test::run_momav;
 
 namespace {

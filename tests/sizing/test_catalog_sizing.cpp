@@ -24,6 +24,7 @@
 
 using namespace momav;
 using namespace momav::sizing;
+using namespace momav::core;
 using ::testing::HasSubstr;
 
 namespace {

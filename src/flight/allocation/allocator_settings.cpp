@@ -14,6 +14,7 @@
 #include "io/text_file.hpp"
 
 namespace momav::flight {
+using namespace momav::core;
 
 const char* to_string(SqpVariant v) { return v == SqpVariant::Paper ? "paper" : "guarded"; }
 

@@ -50,7 +50,7 @@ struct AllocatorSettings {
 // values (negative weights, upl >= uph, tolerances <= 0 ...).
 AllocatorSettings parse_allocator_section(const YAML::Node& node, const std::string& origin);
 // The section of an airframe file already read (core/airframe_file.hpp).
-AllocatorSettings allocator_settings(const AirframeFile& file);
+AllocatorSettings allocator_settings(const core::AirframeFile& file);
 // Same from YAML text (`origin` names it in messages; fuzz_allocator_settings).
 AllocatorSettings parse_allocator_settings(const std::string& yaml_text, const std::string& origin);
 // Same from a file that holds the section (a settings file of its own, or an

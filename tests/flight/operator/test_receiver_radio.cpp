@@ -23,6 +23,7 @@
 #include "test_support.hpp"
 
 using namespace momav;
+using namespace momav::flight;
 
 namespace {
 using Bytes = std::vector<std::uint8_t>;

@@ -10,6 +10,7 @@
 #include "flight/pose_input/pose_gate.hpp"
 
 using namespace momav;
+using namespace momav::flight;
 
 namespace {
 constexpr double kFrame = 1.0 / 240.0;
