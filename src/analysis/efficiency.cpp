@@ -30,7 +30,7 @@ HoverLimits efficiency_limits(const Airframe& af, const EfficiencyOptions& opt) 
     }
     if (opt.max_thrust_N > 0) lim.max_thrust = lim.max_thrust.cwiseMin(opt.max_thrust_N / weight_N);
   } else if (opt.max_thrust_N > 0) {
-    if (!(opt.mass_kg > 0)) throw InputError("", "--mass", "needed with --max-thrust (must be > 0)");
+    if (!(opt.mass_kg > 0)) throw InputError("", "EfficiencyOptions.mass_kg", "needed with --max-thrust (must be > 0)");
     const double weight_N = opt.mass_kg * af.gravity_m_s2;
     lim.max_thrust = ArmVector::Constant(af.arm_count(), opt.max_thrust_N / weight_N);
   }

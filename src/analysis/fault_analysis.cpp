@@ -132,15 +132,15 @@ HoverLimits intact_limits(const Airframe& af, const FaultOptions& opt) {
 
 void validate(const Airframe& af, const FaultOptions& opt) {
   if (!(opt.mass_kg > 0) || !std::isfinite(opt.mass_kg))
-    throw InputError(af.source_file, "--mass", "needed (a positive number of kg; the file has no mass_kg)");
+    throw InputError(af.source_file, "FaultOptions.mass_kg", "needed (a positive number of kg; the file has no mass_kg)");
   if (opt.max_thrust_N < 0 || !std::isfinite(opt.max_thrust_N))
-    throw InputError("", "--max-thrust", "must be a positive number of N");
-  if (opt.failures != 1 && opt.failures != 2) throw InputError("", "--failures", "must be 1 or 2");
-  if (opt.failures >= af.arm_count()) throw InputError("", "--failures", "must be below the number of arms");
+    throw InputError("", "FaultOptions.max_thrust_N", "must be a positive number of N");
+  if (opt.failures != 1 && opt.failures != 2) throw InputError("", "FaultOptions.failures", "must be 1 or 2");
+  if (opt.failures >= af.arm_count()) throw InputError("", "FaultOptions.failures", "must be below the number of arms");
   if (opt.margins && (opt.polygon_sides < 4 || opt.polygon_sides > 64 || opt.polygon_sides % 2))
-    throw InputError("", "--polygon-sides", "must be an even number from 4 to 64");
+    throw InputError("", "FaultOptions.polygon_sides", "must be an even number from 4 to 64");
   if (opt.jam_angle_steps < 4 || opt.jam_angle_steps > 720)
-    throw InputError("", "--jam-angle-steps", "must be from 4 to 720");
+    throw InputError("", "FaultOptions.jam_angle_steps", "must be from 4 to 720");
 }
 
 // Lower is worse: (feasible share, -needed thrust).

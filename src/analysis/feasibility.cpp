@@ -20,20 +20,20 @@ namespace momav::analysis {
 using namespace momav::core;
 
 void validate_feasibility_options(const Airframe& af, const FeasibilityOptions& opt) {
-  if (!(opt.mass_kg > 0) || !std::isfinite(opt.mass_kg)) throw InputError("", "--mass", "must be a positive number of kg");
+  if (!(opt.mass_kg > 0) || !std::isfinite(opt.mass_kg)) throw InputError("", "FeasibilityOptions.mass_kg", "must be a positive number of kg");
   if (!(opt.max_thrust_N > 0) || !std::isfinite(opt.max_thrust_N))
-    throw InputError("", "--max-thrust", "must be a positive number of N");
+    throw InputError("", "FeasibilityOptions.max_thrust_N", "must be a positive number of N");
   const double weight = opt.mass_kg * af.gravity_m_s2;
   const double total = opt.max_thrust_N * af.arm_count();
   if (total < weight)
-    throw InputError("", "--max-thrust",
+    throw InputError("", "FeasibilityOptions.max_thrust_N",
                      fmt::format("impossible limit: {} motors x {:g} N = {:g} N is below the weight {:g} N "
                                  "({:g} kg x {:g} m/s^2)",
                                  af.arm_count(), opt.max_thrust_N, total, weight, opt.mass_kg, af.gravity_m_s2));
   if (opt.solver == HoverSolver::ClosedForm)
-    throw InputError("", "--solver", "closed-form ignores the thrust limits; use auto or ipopt");
+    throw InputError("", "FeasibilityOptions.solver", "closed-form ignores the thrust limits; use auto or ipopt");
   if (opt.margins && (opt.polygon_sides < 4 || opt.polygon_sides > 64 || opt.polygon_sides % 2))
-    throw InputError("", "--polygon-sides", "must be an even number from 4 to 64");
+    throw InputError("", "FeasibilityOptions.polygon_sides", "must be an even number from 4 to 64");
 }
 
 HoverLimits feasibility_limits(const Airframe& af, const FeasibilityOptions& opt) {

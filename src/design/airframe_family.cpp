@@ -89,11 +89,11 @@ FamilySpec family_spec(const std::string& family, int arms, const FamilyOptions&
     throw InputError("", option,
                      fmt::format("unknown family '{}' (known: {})", family, fmt::join(family_names(), ", ")));
   if (arms < 4 || arms > kMaxArms)
-    throw InputError("", "--arms", fmt::format("{} arms: must be from 4 to {}", arms, kMaxArms));
+    throw InputError("", "FamilySpec.arms", fmt::format("{} arms: must be from 4 to {}", arms, kMaxArms));
   const bool free = family == "rotating-free" || family == "fixed-free";
   if (options.symmetry == Symmetry::Central) {
-    if (!free) throw InputError("", "--symmetry", "central symmetry is for the free families (rotating-free, fixed-free)");
-    if (arms % 2) throw InputError("", "--symmetry", fmt::format("central symmetry needs an even arm count, not {}", arms));
+    if (!free) throw InputError("", "FamilyOptions.symmetry", "central symmetry is for the free families (rotating-free, fixed-free)");
+    if (arms % 2) throw InputError("", "FamilyOptions.symmetry", fmt::format("central symmetry needs an even arm count, not {}", arms));
   }
   FamilySpec s;
   s.family = family;
@@ -101,7 +101,7 @@ FamilySpec family_spec(const std::string& family, int arms, const FamilyOptions&
   s.options = options;
   s.arm_type = family == "tilted-polygon" || family == "fixed-free" ? ArmKind::Fixed : ArmKind::Rotating;
   if (options.independent_axes && s.arm_type == ArmKind::Fixed)
-    throw InputError("", "--independent-axes", "only for rotating-arm families");
+    throw InputError("", "FamilyOptions.independent_axes", "only for rotating-arm families");
   if (family == "tilted-polygon") {
     add(s, "tilt_deg", -90, 90, 30, "thrust tilt about the arm, +/- alternately");
     add(s, "dihedral_deg", -90, 90, 0, "arms raised out of the plane");
@@ -153,11 +153,11 @@ std::vector<double> family_values(const FamilySpec& spec, const std::map<std::st
     if (i < 0) {
       std::vector<std::string> names;
       for (const auto& p : spec.parameters) names.push_back(p.name);
-      throw InputError("", "--param",
+      throw InputError("", "FamilySpec.parameters",
                        fmt::format("unknown parameter '{}' of family {} with {} arms (known: {})", name, spec.family,
                                    spec.arms, fmt::join(names, ", ")));
     }
-    if (!std::isfinite(value)) throw InputError("", "--param", fmt::format("{}: not a finite number", name));
+    if (!std::isfinite(value)) throw InputError("", "FamilySpec.parameters", fmt::format("{}: not a finite number", name));
     v[i] = value;
   }
   return v;
@@ -248,13 +248,13 @@ std::vector<double> family_values_of(const FamilySpec& spec, const Airframe& af,
 
 Airframe build_family_airframe(const FamilySpec& spec, const std::vector<double>& values, const std::string& name) {
   const int li = spec.index("arm_length_m");
-  if (!(values[li] > 0)) throw InputError("", "--param", "arm_length_m: must be > 0");
+  if (!(values[li] > 0)) throw InputError("", "FamilySpec.parameters", "arm_length_m: must be > 0");
   Airframe af = family_airframe_unchecked(spec, values);
   if (!name.empty()) af.name = af.title = name;
   try {
     validate_airframe(af);
   } catch (const InputError& e) {
-    throw InputError("", "--param", fmt::format("this point of {} is not a valid airframe: {}", spec.family, e.what()));
+    throw InputError("", "FamilySpec.parameters", fmt::format("this point of {} is not a valid airframe: {}", spec.family, e.what()));
   }
   return af;
 }

@@ -111,7 +111,7 @@ Ranks& Ranks::world(bool require_mpi) {
   static std::once_flag once;
   const int job = launcher_size();
   if (!mpi_available() && (require_mpi || job > 1))
-    throw InputError("", "--mpi",
+    throw InputError("", "Ranks.require_mpi",
                      job > 1 ? fmt::format("this momav was built without MPI, but runs as one of {} mpirun ranks", job)
                              : std::string("MPI unavailable: this momav was built without MPI (libopenmpi-dev)"));
   std::call_once(once, [&] {

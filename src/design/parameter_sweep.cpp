@@ -23,7 +23,7 @@ std::vector<double> ParameterRange::values() const {
 ParameterRange parse_parameter_range(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError("", "--param", fmt::format("'{}': expected NAME=LO:HI:STEP or NAME=VALUE", text));
+    throw InputError("", "ParameterRange", fmt::format("'{}': expected NAME=LO:HI:STEP or NAME=VALUE", text));
   ParameterRange r;
   r.name = text.substr(0, eq);
   std::vector<double> nums;
@@ -39,7 +39,7 @@ ParameterRange parse_parameter_range(const std::string& text) {
       used = 0;
     }
     if (part.empty() || used != part.size() || !std::isfinite(x))
-      throw InputError("", "--param", fmt::format("'{}': '{}' is not a number", text, part));
+      throw InputError("", "ParameterRange", fmt::format("'{}': '{}' is not a number", text, part));
     nums.push_back(x);
     if (colon == std::string::npos) break;
     start = colon + 1;
@@ -49,11 +49,11 @@ ParameterRange parse_parameter_range(const std::string& text) {
   } else if (nums.size() == 3) {
     r.lo = nums[0], r.hi = nums[1], r.step = nums[2];
     r.is_range = true;
-    if (r.lo > r.hi) throw InputError("", "--param", fmt::format("'{}': LO > HI", text));
-    if (!(r.step > 0)) throw InputError("", "--param", fmt::format("'{}': STEP must be > 0", text));
-    if ((r.hi - r.lo) / r.step > 1e5) throw InputError("", "--param", fmt::format("'{}': more than 100000 values", text));
+    if (r.lo > r.hi) throw InputError("", "ParameterRange", fmt::format("'{}': LO > HI", text));
+    if (!(r.step > 0)) throw InputError("", "ParameterRange", fmt::format("'{}': STEP must be > 0", text));
+    if ((r.hi - r.lo) / r.step > 1e5) throw InputError("", "ParameterRange", fmt::format("'{}': more than 100000 values", text));
   } else {
-    throw InputError("", "--param", fmt::format("'{}': expected NAME=LO:HI:STEP or NAME=VALUE", text));
+    throw InputError("", "ParameterRange", fmt::format("'{}': expected NAME=LO:HI:STEP or NAME=VALUE", text));
   }
   return r;
 }
@@ -84,7 +84,7 @@ SweepResult run_sweep(const FamilySpec& spec, const std::vector<ParameterRange>&
   std::set<std::string> seen;
   std::vector<int> index;
   for (const auto& p : params) {
-    if (!seen.insert(p.name).second) throw InputError("", "--param", fmt::format("'{}' given twice", p.name));
+    if (!seen.insert(p.name).second) throw InputError("", "ParameterRange", fmt::format("'{}' given twice", p.name));
     if (spec.index(p.name) < 0) family_values(spec, {{p.name, p.lo}});  // throws: unknown name
     if (!p.is_range) {
       fixed[p.name] = p.lo;
@@ -97,7 +97,7 @@ SweepResult run_sweep(const FamilySpec& spec, const std::vector<ParameterRange>&
   const std::vector<double> base = family_values(spec, fixed);
   std::size_t total = 1;
   for (const auto& a : r.axes) total *= a.size();
-  if (total > 1000000) throw InputError("", "--param", fmt::format("{} points: at most 1e6", total));
+  if (total > 1000000) throw InputError("", "ParameterRange", fmt::format("{} points: at most 1e6", total));
   r.rows.resize(total);
   std::vector<std::vector<double>> points(total, base);
   for (std::size_t k = 0; k < total; ++k) {

@@ -22,7 +22,7 @@ FirmwareRig::FirmwareRig(FirmwareRigOptions o) : o_(std::move(o)) {
     b.address = k == 0 ? o_.motor_address : o_.arm_addresses[k - 1];
     if (!o_.present[k]) continue;
     if (o_.firmware_dir.empty())
-      throw InputError("", "--firmware", "this build has no board firmware (configure with -DMOMAV_FIRMWARE_DIR)");
+      throw InputError("", "FirmwareRigOptions.firmware_dir", "this build has no board firmware (configure with -DMOMAV_FIRMWARE_DIR)");
     b.object = std::make_unique<FirmwareBoard>(firmware_object(o_.firmware_dir, k == 0 ? "mcu_esc" : "mcu_servo"));
     b.host = {&b, host_master_write, host_master_read, host_dshot_frame};
     const momav_fw_board_api& api = b.object->api();

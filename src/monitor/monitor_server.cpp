@@ -51,7 +51,7 @@ void require_free_tcp_port(int port) {
   const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
   const int e = errno;
   ::close(fd);
-  if (!ok) throw InputError("", "--http", "cannot bind 127.0.0.1:" + std::to_string(port) + ": " + std::strerror(e));
+  if (!ok) throw InputError("", "MonitorServerOptions.port", "cannot bind 127.0.0.1:" + std::to_string(port) + ": " + std::strerror(e));
 }
 
 // A socket stream with the server's time limits: every read waits at most
@@ -215,9 +215,9 @@ std::string fmt_limit(std::size_t max_body) {
 
 MonitorServer::MonitorServer(const MonitorServerOptions& o, MonitorState& state, ReplayPlayer* replay)
     : state_(state), replay_(replay) {
-  if (o.port < 0 || o.port > 65535) throw InputError("", "--http", "port must be 0..65535");
+  if (o.port < 0 || o.port > 65535) throw InputError("", "MonitorServerOptions.port", "port must be 0..65535");
   if (o.max_connections < 1 || !(o.read_timeout_s > 0) || !(o.write_timeout_s > 0) || !(o.request_timeout_s > 0))
-    throw InputError("", "--http", "server limits must be positive");
+    throw InputError("", "MonitorServerOptions.port", "server limits must be positive");
   // A response leaves as headers then body; with Nagle's algorithm the body waits for the
   // client's delayed ACK of the headers (up to 40 ms on Linux loopback) on every poll:
   // LimitedServer sets TCP_NODELAY on every connection.
@@ -301,11 +301,11 @@ MonitorServer::MonitorServer(const MonitorServerOptions& o, MonitorState& state,
   });
   if (o.port == 0) {
     port_ = srv_->bind_to_any_port("127.0.0.1");
-    if (port_ <= 0) throw InputError("", "--http", "cannot bind 127.0.0.1 to any port");
+    if (port_ <= 0) throw InputError("", "MonitorServerOptions.port", "cannot bind 127.0.0.1 to any port");
   } else {
     require_free_tcp_port(o.port);
     if (!srv_->bind_to_port("127.0.0.1", o.port))
-      throw InputError("", "--http", "cannot bind 127.0.0.1:" + std::to_string(o.port) + " (in use?)");
+      throw InputError("", "MonitorServerOptions.port", "cannot bind 127.0.0.1:" + std::to_string(o.port) + " (in use?)");
     port_ = o.port;
   }
 }

@@ -11,8 +11,8 @@ using namespace momav::flight;
 
 ReplayPlayer::ReplayPlayer(std::vector<TelemetryFrame> frames, double speed, MonitorState& state)
     : frames_(std::move(frames)), speed_(speed), state_(state) {
-  if (frames_.empty()) throw InputError("", "--replay", "no frames to replay");
-  if (!(speed > 0) || !std::isfinite(speed)) throw InputError("", "--speed", "must be > 0");
+  if (frames_.empty()) throw InputError("", "ReplayPlayer.frames", "no frames to replay");
+  if (!(speed > 0) || !std::isfinite(speed)) throw InputError("", "ReplayPlayer.speed", "must be > 0");
   t_ = frames_.front().t_s;
   std::lock_guard<std::mutex> lock(m_);
   show_locked(true);

@@ -13,20 +13,20 @@
 namespace momav::monitor {
 
 TelemetryReceiver::TelemetryReceiver(const std::string& bind_ip, int port, MonitorState& state) : state_(state) {
-  if (port < 0 || port > 65535) throw InputError("", "--listen", "port must be 0..65535");
+  if (port < 0 || port > 65535) throw InputError("", "TelemetryReceiver.address", "port must be 0..65535");
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
-  if (fd_ < 0) throw InputError("", "--listen", std::string("cannot create UDP socket: ") + std::strerror(errno));
+  if (fd_ < 0) throw InputError("", "TelemetryReceiver.address", std::string("cannot create UDP socket: ") + std::strerror(errno));
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_port = htons(std::uint16_t(port));
   if (::inet_pton(AF_INET, bind_ip.c_str(), &a.sin_addr) != 1) {
     ::close(fd_);
-    throw InputError("", "--listen", "not an IPv4 address: '" + bind_ip + "'");
+    throw InputError("", "TelemetryReceiver.address", "not an IPv4 address: '" + bind_ip + "'");
   }
   if (::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) < 0) {
     const int e = errno;
     ::close(fd_);
-    throw InputError("", "--listen", "cannot bind UDP " + bind_ip + ":" + std::to_string(port) + ": " + std::strerror(e));
+    throw InputError("", "TelemetryReceiver.address", "cannot bind UDP " + bind_ip + ":" + std::to_string(port) + ": " + std::strerror(e));
   }
   socklen_t len = sizeof a;
   ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);

@@ -137,7 +137,7 @@ SceneLayout layout_scene(const Airframe& af, const RenderOptions& opt) {
   const bool given = !opt.arm_angles_rad.empty();
   if (given) {
     if (int(opt.arm_angles_rad.size()) != rotating)
-      throw InputError(af.source_file, "--arm-angles",
+      throw InputError(af.source_file, "RenderOptions.arm_angles_rad",
                        fmt::format("{} angles given, the airframe has {} rotating arms", opt.arm_angles_rad.size(), rotating));
     angles = opt.arm_angles_rad;
     thrust.assign(af.arm_count(), 1.0);
@@ -179,7 +179,7 @@ SceneLayout layout_scene(const Airframe& af, const RenderOptions& opt) {
 
 RgbaImage render_airframe(const Airframe& af, const RenderOptions& opt) {
   if (opt.width < 8 || opt.height < 8 || opt.width > 8192 || opt.height > 8192)
-    throw InputError("", "--size", fmt::format("{}x{}: each side must be 8..8192 pixels", opt.width, opt.height));
+    throw InputError("", "RenderOptions.width/height", fmt::format("{}x{}: each side must be 8..8192 pixels", opt.width, opt.height));
   const int ss = std::clamp(opt.supersample, 1, 4);
   const int W = opt.width * ss, H = opt.height * ss;
   if (W > 8192 || H > 8192) return render_airframe(af, [&] { RenderOptions o = opt; o.supersample = ss - 1; return o; }());

@@ -94,7 +94,7 @@ std::optional<RgbaImage> geometry_icon(const std::string& geometry, int size) {
 void write_composite_figure(const std::vector<OrientationMap>& maps, const std::vector<std::string>& labels,
                             const std::vector<std::optional<RgbaImage>>& icons, const std::string& title,
                             const std::string& path, const PlotRequest& req) {
-  if (maps.empty()) throw InputError("", "--composite", "needs at least one CSV");
+  if (maps.empty()) throw InputError("", "composite maps", "needs at least one CSV");
   // Rows: the requested metrics, or X1/X2 present in every map (status if none).
   std::vector<std::string> metrics = plot_metrics(maps.front(), req);
   for (const auto& m : maps) {

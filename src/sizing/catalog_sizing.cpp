@@ -98,8 +98,8 @@ double mean_max_thrust_per_weight(const HoverEnvelope& env) {
 
 CatalogRanking rank_catalog(const Airframe& af, const HoverEnvelope& env, const std::vector<MotorModel>& catalog,
                             const CatalogSizingInput& in) {
-  if (!(in.mass_kg > 0)) throw InputError("", "--mass", "must be > 0");
-  if (catalog.empty()) throw InputError("", "--catalog", "no motor models");
+  if (!(in.mass_kg > 0)) throw InputError("", "CatalogSizingInput.mass_kg", "must be > 0");
+  if (catalog.empty()) throw InputError("", "catalog", "no motor models");
   CatalogRanking out;
   const double mean = mean_max_thrust_per_weight(env);
   // Motor and propeller groups with their measured voltages.

@@ -253,7 +253,7 @@ std::string catalog_yaml(const Catalog& c, const MotorFitOptions& opt) {
 
 std::vector<MotorModel> load_motor_catalog(const std::string& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError(dir, "--catalog", "not a folder");
+  if (!fs::is_directory(dir, ec)) throw InputError(dir, "motor catalog", "not a folder");
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string ext = e.path().extension().string();
@@ -262,7 +262,7 @@ std::vector<MotorModel> load_motor_catalog(const std::string& dir) {
   }
   std::sort(files.begin(), files.end());
   if (files.empty())
-    throw InputError(dir, "--catalog", "no motor files (*.yaml besides catalog.yaml; made by momav motor catalog)");
+    throw InputError(dir, "motor catalog", "no motor files (*.yaml besides catalog.yaml; made by momav motor catalog)");
   std::vector<MotorModel> out;
   for (const auto& f : files) {
     MotorModel m = load_motor_model(f);

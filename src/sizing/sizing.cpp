@@ -13,7 +13,7 @@ SlipRingPlacement parse_slipring_placement(const std::string& s) {
   if (s == "none") return SlipRingPlacement::None;
   if (s == "after-esc") return SlipRingPlacement::AfterEsc;
   if (s == "before-esc") return SlipRingPlacement::BeforeEsc;
-  throw InputError("", "--slipring", "expected none, after-esc or before-esc, got '" + s + "'");
+  throw InputError("", "SlipRingPlacement", "expected none, after-esc or before-esc, got '" + s + "'");
 }
 
 const char* to_string(SlipRingPlacement p) {
@@ -39,7 +39,7 @@ SizingResult size_airframe(const Airframe& af, const HoverEnvelope& env, const M
   r.mass_kg = in.mass_kg;
   r.weight_N = in.mass_kg * af.gravity_m_s2;
   r.x2 = env.x2;
-  if (!(in.margin >= 1)) throw InputError("", "--margin", "must be >= 1");
+  if (!(in.margin >= 1)) throw InputError("", "SizingInput.margin", "must be >= 1");
   const MotorModel motor = in.battery ? stand.at_voltage(in.battery->voltage_V()) : stand;
   r.voltage_V = motor.voltage_V();
   if (in.battery) r.battery = in.battery->name;
@@ -82,7 +82,7 @@ SizingResult size_airframe(const Airframe& af, const HoverEnvelope& env, const M
                                                                   : "slipring_relative_efficiency.before_esc",
                        "missing (run motor fit with --compare-after-esc/--compare-before-esc, or give "
                        "--slipring-efficiency)");
-    if (!(*eta > 0)) throw InputError("", "--slipring-efficiency", "must be > 0");
+    if (!(*eta > 0)) throw InputError("", "SizingInput.slipring_efficiency", "must be > 0");
     r.slipring_efficiency = std::min(1.0, *eta);  // a ring cannot make the motor more efficient
   }
   const double eta = r.slipring_efficiency;

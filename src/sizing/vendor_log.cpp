@@ -321,7 +321,7 @@ StandLogFormat detect_stand_log_format(const std::string& raw_text, const std::s
 
 VendorLog parse_vendor_log(const std::string& raw_text, const std::string& origin, const VendorLogOptions& opt) {
   if (!(std::isfinite(opt.esc_min_us) && std::isfinite(opt.esc_max_us) && opt.esc_max_us > opt.esc_min_us))
-    throw InputError(origin, "--esc-min-us/--esc-max-us", "the ESC end points must be finite with min < max");
+    throw InputError(origin, "VendorLogOptions.esc_min_us/esc_max_us", "the ESC end points must be finite with min < max");
   const std::string text = normalize_csv_text(raw_text);
   std::istringstream in(text);
   std::string line;

@@ -18,7 +18,7 @@ I2cSocketServer::I2cSocketServer(const std::string& path, hw::I2cBus& bus, std::
     : path_(path), bus_(bus), mutex_(m), now_(std::move(now)) {
   last_write_s_.fill(-1.0);
   sockaddr_un a{};
-  if (path.empty() || path.size() >= sizeof a.sun_path) throw InputError("", "--i2c", "socket path empty or too long");
+  if (path.empty() || path.size() >= sizeof a.sun_path) throw InputError("", "WorldOptions.i2c_path", "socket path empty or too long");
   listen_fd_ = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
   if (listen_fd_ < 0) throw InputError(path, "", "cannot create a local socket");
   a.sun_family = AF_UNIX;

@@ -18,9 +18,9 @@ SbusPty::SbusPty(const RemoteScript& s, double raw_min, double raw_max, double p
     : s_(s), raw_min_(raw_min), raw_max_(raw_max), period_(period) {
   master_ = ::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
   if (master_ < 0 || ::grantpt(master_) < 0 || ::unlockpt(master_) < 0)
-    throw InputError("", "--remote-script", "cannot open a pseudo-terminal");
+    throw InputError("", "WorldOptions.remote_script", "cannot open a pseudo-terminal");
   const char* name = ::ptsname(master_);
-  if (!name) throw InputError("", "--remote-script", "cannot name the pseudo-terminal");
+  if (!name) throw InputError("", "WorldOptions.remote_script", "cannot name the pseudo-terminal");
   slave_ = name;
   // Raw line discipline until the flight sets its own (it opens the slave raw, 115200 8N1).
   termios t{};

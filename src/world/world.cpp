@@ -51,9 +51,9 @@ double cpu_s() {
 }  // namespace
 
 nlohmann::json run_world(const WorldOptions& o, void (*ready)(const std::string&, void*), void* ctx) {
-  if (o.i2c_path.empty()) throw InputError("", "--i2c", "required (the local socket the boards answer on)");
-  if (!(o.duration_s >= 0) || !std::isfinite(o.duration_s)) throw InputError("", "--duration", "must be >= 0");
-  if (!(o.speed > 0) || !std::isfinite(o.speed)) throw InputError("", "--speed", "must be > 0");
+  if (o.i2c_path.empty()) throw InputError("", "WorldOptions.i2c_path", "required (the local socket the boards answer on)");
+  if (!(o.duration_s >= 0) || !std::isfinite(o.duration_s)) throw InputError("", "WorldOptions.duration_s", "must be >= 0");
+  if (!(o.speed > 0) || !std::isfinite(o.speed)) throw InputError("", "WorldOptions.speed", "must be > 0");
   const std::string af_path = io::resolve_data_file(o.airframe, "geometries", ".yaml");
   const Airframe af = load_airframe(af_path);
   const hw::HardwareConfig hwc = hw::load_hardware_config(io::resolve_data_file(o.hardware, "configs/hardware", ".yaml"));
@@ -74,11 +74,11 @@ nlohmann::json run_world(const WorldOptions& o, void (*ready)(const std::string&
     if (addr == hwc.motor_address) return 0;
     for (int k = 0; k < hw::kArmControllers; ++k)
       if (addr == hwc.arm_controllers[k].address) return k + 1;
-    throw InputError("", "--absent/--stall", fmt::format("0x{:02x} is not a board of the hardware file", addr));
+    throw InputError("", "WorldOptions.absent/stalls", fmt::format("0x{:02x} is not a board of the hardware file", addr));
   };
   for (int a : o.absent) ro.present[std::size_t(board_index(a))] = false;
   if (ro.firmware_dir.empty())
-    throw InputError("", "--firmware", "this build has no board firmware (configure with -DMOMAV_FIRMWARE_DIR)");
+    throw InputError("", "WorldOptions.firmware_dir", "this build has no board firmware (configure with -DMOMAV_FIRMWARE_DIR)");
   fw::FirmwarePlant plant(af, hwc, po, ro);
 
   plant::MocapOptions mo;

@@ -14,7 +14,7 @@ using namespace momav::core;
 AllocatorSweepReport run_allocator_sweep(Allocator& allocator, const Airframe& airframe,
                                          const AllocatorSweepOptions& options) {
   if (!(options.rate_hz > 0) || !std::isfinite(options.rate_hz))
-    throw InputError("", "--rate", "must be a finite number > 0");
+    throw InputError("", "AllocatorSweepOptions.rate_hz", "must be a finite number > 0");
   if (!airframe.mass_kg) throw InputError(airframe.source_file, "mass_kg", "missing (needed for the hover wrench)");
   const SetpointTrajectory traj(options.trajectory, options.trajectory_options);
   const double dt = 1.0 / options.rate_hz;

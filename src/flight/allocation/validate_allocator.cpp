@@ -35,7 +35,7 @@ std::vector<int> visiting_order(const OrientationGrid& grid) {
 ValidateRun validate_allocator(const Airframe& af, const AllocatorSettings& settings, const OrientationGrid& grid,
                                const ValidateOptions& opt, const std::string& label) {
   if (!af.mass_kg) throw InputError(af.source_file, "mass_kg", "missing (needed for the hover wrench)");
-  if (!(opt.dt_s > 0)) throw InputError("", "--dt", "must be > 0");
+  if (!(opt.dt_s > 0)) throw InputError("", "ValidateOptions.dt_s", "must be > 0");
   const double weight = *af.mass_kg * af.gravity_m_s2;
   const double mu = af.motor.thrust_constant_N;
   SqpAllocator sqp(af, settings);
