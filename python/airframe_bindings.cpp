@@ -180,7 +180,7 @@ rotation_axis x thrust_at_zero (2 columns), in arm order.)")
       "load_airframe",
       [](const py::object& path_or_name) {
         const std::string arg = fspath(path_or_name);
-        return std::make_shared<Airframe>(load_airframe(io::resolve_data_file(arg, "geometries", ".yaml")));
+        return load_airframe_document(io::resolve_data_file(arg, "geometries", ".yaml"));
       },
       py::arg("path_or_name"),
       R"(Load and validate an airframe file (docs/airframe-format.md) -> momav.Airframe.

@@ -19,8 +19,11 @@ class PyAllocator {
   PyAllocator(std::shared_ptr<Airframe> af, const std::string& kind, const std::optional<std::string>& variant,
               const py::object& settings_file)
       : af_(std::move(af)) {
-    const std::string path = settings_file.is_none() ? af_->source_file : fspath(settings_file);
-    AllocatorSettings s = load_allocator_settings(path);
+    // The airframe's own `allocator:` section from the document read by load_airframe; a
+    // settings file given here (or an airframe built otherwise) is read for its section.
+    const std::shared_ptr<const core::AirframeFile> doc = airframe_document(*af_);
+    AllocatorSettings s = settings_file.is_none() && doc ? allocator_settings(*doc)
+                          : load_allocator_settings(settings_file.is_none() ? af_->source_file : fspath(settings_file));
     if (variant) s.variant = parse_sqp_variant(*variant, "variant");
     alloc_ = make_allocator(parse_allocator_kind(kind, "allocator"), *af_, s);
     actuator_map_ = std::make_unique<WrenchMap>(*af_, WrenchMap::Options{true});

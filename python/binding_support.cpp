@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstring>
 #include <fmt/format.h>
+#include <map>
+#include <mutex>
 
 namespace momav::py_bind {
 using namespace momav::core;
@@ -122,4 +124,26 @@ GridArrays grid_arrays(const std::string& spec) {
   cache.emplace_back(spec, std::move(g));
   return cache.back().second;
 }
+namespace {
+std::mutex documents_mutex;
+// Model address -> its document. An entry outlives its document only as an
+// expired weak pointer (a later model at that address is registered anew).
+std::map<const core::Airframe*, std::weak_ptr<const core::AirframeFile>> documents;
+}  // namespace
+
+std::shared_ptr<core::Airframe> load_airframe_document(const std::string& path) {
+  auto file = std::make_shared<core::AirframeFile>(core::read_airframe_file(path));
+  std::shared_ptr<core::Airframe> model(file, &file->airframe);  // aliasing: the model keeps the document alive
+  std::lock_guard<std::mutex> lock(documents_mutex);
+  for (auto it = documents.begin(); it != documents.end();) it = it->second.expired() ? documents.erase(it) : ++it;
+  documents[model.get()] = file;
+  return model;
+}
+
+std::shared_ptr<const core::AirframeFile> airframe_document(const core::Airframe& af) {
+  std::lock_guard<std::mutex> lock(documents_mutex);
+  const auto it = documents.find(&af);
+  return it == documents.end() ? nullptr : it->second.lock();
+}
+
 }  // namespace momav::py_bind

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "core/airframe.hpp"
+#include "core/airframe_file.hpp"
 #include "core/hover_problem.hpp"
 #include "core/orientation_grid.hpp"
 #include "io/errors.hpp"
@@ -108,4 +109,12 @@ void set_grid_fields(Result& res, const core::Airframe& af, const GridArrays& ga
   res.yaw_deg = ga.yaw;
   res.up = ga.up;
 }
+// An airframe file read once (core/airframe_file.hpp): the model Python sees,
+// sharing ownership with the parsed document, so that other bindings
+// (momav.Allocator) take their section from the document instead of reading
+// the file again.
+std::shared_ptr<core::Airframe> load_airframe_document(const std::string& path);
+// The document `af` was read from by load_airframe_document, or nullptr.
+std::shared_ptr<const core::AirframeFile> airframe_document(const core::Airframe& af);
+
 }  // namespace momav::py_bind

@@ -34,7 +34,7 @@ class InputError(ValueError):
         self.field = field
 )PY";
 
-// The library names command-line options in its errors ("--max-thrust");
+// Older library errors named command-line options ("--max-thrust");
 // from Python the field is the parameter ("max_thrust_N").
 // Library option fields ("WorstCaseOptions.direct_evaluations") are the keyword after the struct name.
 std::string parameter_name(const std::string& field) {

@@ -74,3 +74,28 @@ def test_allocator_needs_rotating_arms():
     with pytest.raises(momav.InputError) as e:
         a.allocate((1, 0, 0, 0), (0, 0, 25), (0, 0, 0), 0.0)
     assert e.value.field == "dt_s"
+
+
+def test_allocator_takes_its_section_from_the_file_as_loaded(tmp_path):
+    """The airframe file is read once: momav.Allocator uses the `allocator:` section
+    of the document load_airframe read, not what the file holds later."""
+    import pathlib
+    src = (pathlib.Path(momav.load_airframe("momav").file)).read_text()
+    assert "  upl: 0.05" in src
+    narrow = src.replace("  upl: 0.05", "  upl: 0.45")  # throttle band lower edge raised
+    path = tmp_path / "af.yaml"
+    path.write_text(narrow)
+    af = momav.load_airframe(str(path))
+    narrow_settings = tmp_path / "narrow.yaml"
+    narrow_settings.write_text(narrow)
+    path.write_text(src)  # the file changes after loading
+    q, F, M = momav.quaternion(20, 10, 0), (0.0, 0.0, 25.0), (0.0, 0.0, 0.0)
+    as_loaded = momav.Allocator(af).allocate(q, F, M, 0.004)
+    explicit = momav.Allocator(af, settings_file=str(narrow_settings)).allocate(q, F, M, 0.004)
+    np.testing.assert_allclose(as_loaded["throttle"], explicit["throttle"], rtol=0, atol=0)
+    # and the section does matter: the file's later text gives other throttles
+    later = momav.Allocator(af, settings_file=str(path)).allocate(q, F, M, 0.004)
+    assert np.abs(later["throttle"] - as_loaded["throttle"]).max() > 1e-3
+    path.unlink()  # the model needs the file no more
+    np.testing.assert_allclose(momav.Allocator(af).allocate(q, F, M, 0.004)["throttle"], as_loaded["throttle"],
+                               rtol=0, atol=0)

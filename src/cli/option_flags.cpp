@@ -31,7 +31,7 @@ std::string flag_of_option_field(const std::string& field) {
       {"FeasibilityOptions.solver", "--solver"},
       {"FirmwareRigOptions.firmware_dir", "--firmware"},
       {"MonitorServerOptions.port", "--http"},
-      {"OrientationGrid", "--grid"},
+      {"grid", "--grid"},
       {"ParameterRange", "--param"},
       {"Ranks.require_mpi", "--mpi"},
       {"RenderOptions.arm_angles_rad", "--arm-angles"},

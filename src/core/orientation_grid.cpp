@@ -45,7 +45,7 @@ OrientationGrid sphere_grid(int n) {
 
 OrientationGrid make_grid(const std::string& spec) {
   OrientationGrid g;
-  auto bad = [&](const std::string& why) { return InputError("", "OrientationGrid", fmt::format("'{}': {}", spec, why)); };
+  auto bad = [&](const std::string& why) { return InputError("", "grid", fmt::format("'{}': {}", spec, why)); };
   if (spec == "paper") {
     g = roll_pitch_grid(2.0);
   } else if (spec.rfind("paper:", 0) == 0 || spec.rfind("sphere:", 0) == 0) {
