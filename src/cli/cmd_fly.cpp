@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <sched.h>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "cli/common.hpp"
 #include "core/airframe_file.hpp"
 #include "flight/onboard_flight.hpp"
+#include "flight/realtime_thread.hpp"
 #include "simulation/mocap_settings.hpp"
 #include "flight/operator/remote_radio.hpp"
 #include "flight/operator/remote_replay.hpp"
@@ -53,14 +55,20 @@ struct Args {
   std::string remote, remote_config = "configs/remote/taranis.yaml", remote_script, link_loss;
   std::string remote_protocol, remote_log, remote_replay;  // sbus | crsf; radio byte logs
   std::vector<std::string> inject;  // --inject motor-out:ARM@T_S | arm-jam:ARM@T_S (simulation)
+  int realtime = 0;  // --realtime[=PRIO]: SCHED_FIFO priority (flight/realtime_thread.hpp); 0 off
+  int cpu = -1;      // --cpu N
 };
+
+// Below the kernel's threaded interrupt handlers (SCHED_FIFO 50), which the I2C transfers of every tick wait for.
+constexpr int kDefaultRealtimePriority = 40;
 
 // The live telemetry stream, when --telemetry is given.
 std::unique_ptr<TelemetrySender> make_telemetry(const Args& a, FlightLoop& loop) {
   if (a.telemetry.empty()) return nullptr;
   auto t = std::make_unique<TelemetrySender>(a.telemetry, a.telemetry_rate_hz);
   loop.set_tick_observer(t.get());
-  std::fprintf(stderr, "momav fly: telemetry to %s at %g Hz\n", a.telemetry.c_str(), a.telemetry_rate_hz);
+  std::fprintf(stderr, "momav fly: telemetry to %s at %g Hz, session %s\n", a.telemetry.c_str(), a.telemetry_rate_hz,
+               format_session_id(t->session_id()).c_str());
   return t;
 }
 
@@ -109,6 +117,8 @@ nlohmann::json summary(const FlightLog& log, Fault fault, const std::string& log
   j["singularity_peaks"] = {{"count", sp.count}, {"mean_peak_position_error_mm", sp.mean_peak_mm}};
   j["ticks"] = log.rows().size();
   j["duration_s"] = log.rows().empty() ? 0.0 : log.rows().back().t_s - log.rows().front().t_s;
+  j["tick_overruns"] = log.tick_overruns();
+  j["max_tick_overrun_ms"] = 1e3 * log.max_overrun_s();
   if (!log_path.empty()) j["log"] = log_path;
   return j;
 }
@@ -212,14 +222,35 @@ void write_log_meta(const Args& a, const std::string& log_path) {
   f.commit();
 }
 
-int finish(const Args& a, const FlightLog& log, Fault fault, bool interrupted, double wall_s, const FlightOutcome& outcome,
-           const nlohmann::json* failures = nullptr, const nlohmann::json* simulation = nullptr) {
+// Streams the flight log while flying (flight/flight_log_writer.hpp), its side file first.
+void start_log(const Args& a, FlightLog& log) {
+  if (a.no_log) return;
+  const auto parent = std::filesystem::path(a.log).parent_path();
+  if (!parent.empty()) io::ensure_directory(parent.string());
+  write_log_meta(a, a.log);
+  log.stream_to(a.log);
+}
+
+// Once the flight is set up, before its log is opened (a refusal leaves no file): the loop's thread at real-time priority.
+nlohmann::json enter_realtime_if_asked(const Args& a) {
+  if (a.realtime == 0 && a.cpu < 0) return nullptr;
+  enter_realtime({a.realtime, a.cpu});
+  const std::string sched = current_scheduling();
+  std::fprintf(stderr, "momav fly: flight loop at %s%s, memory locked\n", sched.c_str(),
+               a.cpu >= 0 ? fmt::format(" on CPU {}", a.cpu).c_str() : "");
+  return {{"priority", a.realtime}, {"cpu", a.cpu >= 0 ? nlohmann::json(a.cpu) : nlohmann::json(nullptr)},
+          {"scheduling", sched}};
+}
+
+int finish(const Args& a, FlightLog& log, Fault fault, bool interrupted, double wall_s, const FlightOutcome& outcome,
+           const nlohmann::json& realtime, const nlohmann::json* failures = nullptr,
+           const nlohmann::json* simulation = nullptr) {
   std::string path;
   if (!a.no_log) {
-    const auto parent = std::filesystem::path(a.log).parent_path();
-    if (!parent.empty()) io::ensure_directory(parent.string());
-    log.write_csv(a.log);
-    write_log_meta(a, a.log);
+    const std::string error = log.close_stream();
+    if (!error.empty())
+      std::fprintf(stderr, "momav fly: error: writing the flight log %s failed (%s): it is incomplete\n", a.log.c_str(),
+                   error.c_str());
     path = a.log;
   }
   nlohmann::json j = summary(log, fault, path);
@@ -227,6 +258,7 @@ int finish(const Args& a, const FlightLog& log, Fault fault, bool interrupted, d
   j.update(outcome_json(outcome));
   if (failures) j["detected_failures"] = *failures;
   if (simulation) j["simulation"] = *simulation;
+  j["realtime"] = realtime;
   if (a.json) {
     print_json(j);
   } else {
@@ -246,6 +278,9 @@ int finish(const Args& a, const FlightLog& log, Fault fault, bool interrupted, d
                              outcome.max_height_m, outcome.landed ? "yes" : "no",
                              outcome.touchdown_speed_m_s ? fmt::format("{:.2f} m/s", *outcome.touchdown_speed_m_s) : "-",
                              outcome.link_losses, outcome.failsafe ? *outcome.failsafe : "none");
+    if (!a.fast)
+      std::cout << fmt::format("tick overruns: {} (ticks that ended after the next tick's deadline; worst {:.3f} ms late)\n",
+                               log.tick_overruns(), 1e3 * log.max_overrun_s());
     for (const auto& r : outcome.arming_rejections)
       std::cout << fmt::format("arming rejected at {:.2f} s: {}: {}\n", r.t_s, r.reason, r.detail);
     if (!path.empty()) std::cout << "log written to " << path << "\n";
@@ -333,6 +368,8 @@ void run_sim(const Args& a) {
   SimFlight f(o, *sp);
   f.log().set_sink(print_line, nullptr);
   const auto telemetry = make_telemetry(a, f.loop());
+  const nlohmann::json realtime = enter_realtime_if_asked(a);
+  start_log(a, f.log());
   const auto w0 = std::chrono::steady_clock::now();
   f.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
@@ -340,7 +377,8 @@ void run_sim(const Args& a) {
     std::fprintf(stderr, "momav fly: %ld receiver bytes recorded to %s\n", serial_radio->finish_recording(),
                  a.remote_log.c_str());
   const nlohmann::json failures = detected_failures_json(f.loop().failure_detector(), f.injected());
-  set_exit_status(finish(a, f.log(), f.loop().fault(), f.loop().signals() > 0, wall, f.outcome(), &failures, &simulation));
+  set_exit_status(
+      finish(a, f.log(), f.loop().fault(), f.loop().signals() > 0, wall, f.outcome(), realtime, &failures, &simulation));
 }
 
 void run_hardware(const Args& a) {
@@ -381,10 +419,12 @@ void run_hardware(const Args& a) {
   OnboardFlight f(o, *sp);
   f.log().set_sink(print_line, nullptr);
   const auto telemetry = make_telemetry(a, f.loop());
+  const nlohmann::json realtime = enter_realtime_if_asked(a);
+  start_log(a, f.log());
   f.run();
   const nlohmann::json failures = detected_failures_json(f.loop().failure_detector(), {});
   set_exit_status(finish(a, f.log(), f.loop().fault(), f.loop().signals() > 0, f.elapsed_s(),
-                         flight_outcome(f.log(), f.loop(), f.operator_logic()), &failures));
+                         flight_outcome(f.log(), f.loop(), f.operator_logic()), realtime, &failures));
 }
 
 void run(const Args& a) {
@@ -408,6 +448,12 @@ void run(const Args& a) {
     throw InputError("", "--arm", "with a transmitter, arming is by its arm switch only");
   if (!a.link_loss.empty()) parse_link_loss_reaction(a.link_loss, "", "--link-loss");
   if (!a.sim && !a.inject.empty()) throw InputError("", "--inject", "only with --sim");
+  if (a.realtime != 0 && (a.realtime < 1 || a.realtime > 99))
+    throw InputError("", "--realtime", fmt::format("priority must be 1..99, got {}", a.realtime));
+  if (a.cpu < -1 || a.cpu >= CPU_SETSIZE) throw InputError("", "--cpu", fmt::format("expected a CPU number, got {}", a.cpu));
+  if (a.fast && (a.realtime != 0 || a.cpu >= 0))
+    throw InputError("", a.realtime != 0 ? "--realtime" : "--cpu",
+                     "not with --fast (a loop that never sleeps would hold its CPU at real-time priority)");
   if (a.sim)
     run_sim(a);
   else
@@ -453,6 +499,11 @@ void setup(CLI::App& parent) {
       ->capture_default_str();
   c->add_option("--inject", a->inject,
                 "simulation: inject a failure, motor-out:ARM@T_S or arm-jam:ARM@T_S (repeatable)");
+  c->add_flag("--realtime{" + std::to_string(kDefaultRealtimePriority) + "}", a->realtime,
+              "flight loop at SCHED_FIFO priority PRIO (--realtime=PRIO, default " +
+                  std::to_string(kDefaultRealtimePriority) +
+                  "), memory locked; needs root, CAP_SYS_NICE or an rtprio limit");
+  c->add_option("--cpu", a->cpu, "with --realtime: pin the flight loop to this CPU");
   c->add_flag("--fast", a->fast, "simulation: run faster than real time (same fixed step)");
   c->add_option("--duration", a->duration, "stop after this many seconds (0: the trajectory's length)");
   c->add_option("--log", a->log, "CSV flight log")->capture_default_str();

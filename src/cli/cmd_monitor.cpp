@@ -23,7 +23,7 @@ namespace {
 
 struct Args {
   int listen = 9870, http = 8080;
-  std::string bind = "0.0.0.0", airframe = "momav", replay;
+  std::string bind = "0.0.0.0", airframe = "momav", replay, session;
   double speed = 1.0;
 };
 
@@ -32,7 +32,12 @@ void run(const Args& a) {
   if (!(a.speed > 0) || !std::isfinite(a.speed)) throw InputError("", "--speed", "must be > 0");
   const Airframe af = load_airframe(io::resolve_data_file(a.airframe, "geometries", ".yaml"));
   const bool replay = !a.replay.empty();
-  MonitorState state(replay);
+  std::uint64_t follow = 0;
+  if (!a.session.empty() && !parse_session_id(a.session, follow))
+    throw InputError("", "--session", "expected a session id of 1-16 hex digits (not 0), as `momav fly --telemetry` "
+                     "prints it, got '" + a.session + "'");
+  if (replay && follow) throw InputError("", "--session", "a live stream's option (not with --replay)");
+  MonitorState state(replay, follow);
   std::unique_ptr<ReplayPlayer> player;
   std::unique_ptr<TelemetryReceiver> rx;
   if (replay) {
@@ -69,6 +74,12 @@ void run(const Args& a) {
   std::fprintf(stderr, "momav monitor: %ld datagrams, %ld accepted, %ld rejected (%ld foreign, %ld wrong version, "
                        "%ld bad length, %ld bad field)\n",
                c.datagrams, c.accepted, c.rejected(), c.foreign, c.wrong_version, c.bad_length, c.bad_field);
+  if (!replay) {
+    const auto followed = state.session();
+    std::fprintf(stderr, "momav monitor: followed session %s; %ld out of order; %ld datagrams of %zu other sessions\n",
+                 followed ? format_session_id(*followed).c_str() : "(none heard)", c.out_of_order, c.other_session,
+                 state.other_sessions().size());
+  }
   set_exit_status(kExitInterrupted);
 }
 
@@ -79,6 +90,8 @@ void setup(CLI::App& parent) {
   c->add_option("--bind", a->bind, "local address the UDP port is bound to")->capture_default_str();
   c->add_option("--http", a->http, "port of the page on 127.0.0.1 (0: any free port)")->capture_default_str();
   c->add_option("--airframe", a->airframe, "airframe file drawn in the 3D view")->capture_default_str();
+  c->add_option("--session", a->session,
+                "follow this flight's session id (hex, printed by momav fly --telemetry); default: the first heard");
   c->add_option("--replay", a->replay, "play a flight log CSV (momav fly --log) instead of listening");
   c->add_option("--speed", a->speed, "replay speed (1 = real time)")->capture_default_str();
   c->callback([a] { run(*a); });

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "flight/arming_state.hpp"
-#include "flight/telemetry/telemetry_codec.hpp"
+#include "flight/flight_log_writer.hpp"
 #include "io/atomic_file.hpp"
 
 namespace momav {
@@ -31,23 +31,63 @@ ErrorStats error_stats(std::vector<double> v) {
   return s;
 }
 
+FlightLog::FlightLog() = default;
+
+FlightLog::~FlightLog() { close_stream(); }
+
+void FlightLog::reserve(std::size_t rows) {
+  // The stream writer reads rows_ on its own thread: the buffer must never move once it runs.
+  if (!writer_) rows_.reserve(rows);
+}
+
 bool FlightLog::append(const FlightLogRow& r) {
   if (rows_.size() >= rows_.capacity()) {
     ++dropped_;
     return false;
   }
   rows_.push_back(r);
+  rows_.back().tick_overruns = std::uint32_t(tick_overruns_);
+  published_.store(rows_.size(), std::memory_order_release);
+  if (wake_writer_ && writer_) writer_->wake();
+  wake_writer_ = false;
   return true;
 }
 
 void FlightLog::event(double t, const char* text) {
   char line[kEventChars];
   std::snprintf(line, sizeof line, "t=%.3f s: %s", t, text);
-  if (n_events_ < kMaxEvents) {
-    std::snprintf(events_[n_events_].data(), kEventChars, "%s", line);
-    ++n_events_;
+  const int n = n_events_.load(std::memory_order_relaxed);
+  if (n < kMaxEvents) {
+    std::snprintf(events_[std::size_t(n)].data(), kEventChars, "%s", line);
+    n_events_.store(n + 1, std::memory_order_release);
   }
+  // Flushed with the row of this tick (the next append), so the file shows what led to the event.
+  wake_writer_ = true;
   if (sink_) sink_(line, sink_user_);
+}
+
+void FlightLog::note_overrun(double t_s, double late_s) {
+  ++tick_overruns_;
+  if (late_s > max_overrun_s_) max_overrun_s_ = late_s;
+  if (tick_overruns_ == 1) {
+    char line[kEventChars];
+    std::snprintf(line, sizeof line,
+                  "tick overrun: the tick ended %.3f ms after the next tick's deadline (all counted in tick_overruns)",
+                  late_s * 1e3);
+    event(t_s, line);
+  }
+}
+
+void FlightLog::stream_to(const std::string& path) {
+  close_stream();
+  writer_ = std::make_unique<FlightLogWriter>(path, *this);
+}
+
+std::string FlightLog::close_stream() {
+  if (!writer_) return "";
+  std::string e = writer_->close();
+  writer_.reset();
+  return e;
 }
 
 ErrorStats FlightLog::position_error() const {
@@ -94,49 +134,9 @@ SingularityPeaks FlightLog::singularity_peaks(double threshold, double window) c
 void FlightLog::write_csv(const std::string& path) const {
   io::AtomicFile f(path);
   auto& o = f.stream();
-  o << "t_s,state,x_m,y_m,z_m,qw,qx,qy,qz,sp_x_m,sp_y_m,sp_z_m,sp_qw,sp_qx,sp_qy,sp_qz,"
-       "force_x_N,force_y_N,force_z_N,torque_x_Nm,torque_y_Nm,torque_z_Nm";
-  const int n = arm_count_;
-  for (int i = 0; i < n; ++i) o << ",throttle_" << i;
-  for (int i = 0; i < n; ++i) o << ",arm_setpoint_rad_" << i;
-  for (int i = 0; i < n; ++i) o << ",arm_angle_rad_" << i;
-  o << ",voltage_V";
-  for (int i = 0; i < n; ++i) o << ",current_A_" << i;
-  for (int i = 0; i < n; ++i) o << ",rpm_" << i;
-  o << ",position_error_mm,orientation_error_deg,max_axis_vertical,allocator_status,iterations,compute_us,radio_link,radio_link_quality_pct\n";
-  std::string line;
-  for (const auto& r : rows_) {
-    line.clear();
-    auto add = [&](double x) { fmt::format_to(std::back_inserter(line), ",{:.6g}", x); };
-    auto add_arms = [&](const std::array<float, kFlightLogMaxArms>& a) {
-      for (int i = 0; i < n; ++i) add(a[std::size_t(i)]);
-    };
-    fmt::format_to(std::back_inserter(line), "{:.4f},{}", r.t_s, to_string(ArmState(r.state)));
-    for (float x : r.position_m) add(x);
-    for (float x : r.orientation_wxyz) add(x);
-    for (float x : r.setpoint_position_m) add(x);
-    for (float x : r.setpoint_orientation_wxyz) add(x);
-    for (float x : r.force_world_N) add(x);
-    for (float x : r.torque_world_Nm) add(x);
-    add_arms(r.throttle);
-    add_arms(r.arm_setpoint_rad);
-    add_arms(r.arm_angle_rad);
-    add(r.voltage_V);
-    add_arms(r.current_A);
-    add_arms(r.rpm);
-    add(r.position_error_mm);
-    add(r.orientation_error_deg);
-    add(r.max_axis_vertical);
-    add(r.allocator_status);
-    add(r.iterations);
-    add(r.compute_us);
-    line += ',';
-    line += to_string(TelemetryRadioLink(r.radio_link));
-    line += ',';  // empty: not reported
-    if (r.radio_link_quality_pct >= 0) line += std::to_string(r.radio_link_quality_pct);
-    line += '\n';
-    o << line;
-  }
+  o << flight_log_csv_header(arm_count_);
+  char line[kFlightLogMaxRowChars];
+  for (const auto& r : rows_) o.write(line, std::streamsize(format_flight_log_row(r, arm_count_, line, sizeof line)));
   f.commit();
 }
 

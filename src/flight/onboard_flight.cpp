@@ -106,8 +106,17 @@ bool OnboardFlight::run() {
     }
     if (elapsed_s() >= o_.time_limit_s + (landing_requested ? kOnboardLandingBudgetS : 0.0)) break;
     if (!radio_) poll_stdin();
-    if (!loop.tick(elapsed_s()) || loop.fault() == Fault::Signal) break;
+    const double t = elapsed_s();
+    if (!loop.tick(t) || loop.fault() == Fault::Signal) break;
     next += period;
+    // A tick that ends after the next tick's deadline is an overrun (counted in the log). The next
+    // tick then starts at once; after more than a period late the schedule restarts from now
+    // instead of running the missed ticks back to back.
+    const auto now = clock::now();
+    if (now > next) {
+      log_.note_overrun(t, std::chrono::duration<double>(now - next).count());
+      if (now - next > period) next = now;
+    }
     std::this_thread::sleep_until(next);
   }
   loop.shutdown();

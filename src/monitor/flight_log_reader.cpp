@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace momav::monitor {
 
@@ -75,6 +76,11 @@ std::vector<TelemetryFrame> read_flight_log_csv(const std::string& path) {
   std::uint16_t events = 0;
   while (std::getline(in, line)) {
     ++line_no;
+    // Rows end in '\n': a last line without one was cut while the log was written (a killed flight).
+    if (in.eof()) {
+      if (!line.empty()) io::report_cut_last_line(path, line_no, "flight log");
+      break;
+    }
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> cells = split(line);
     const std::string where = "line " + std::to_string(line_no);

@@ -1,14 +1,11 @@
 #include "monitor/monitor_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "monitor/telemetry_json.hpp"
 
 namespace momav::monitor {
-
-namespace {
-constexpr std::size_t kMaxEvents = 200;
-}
 
 void MonitorState::on_datagram(const std::uint8_t* data, std::size_t n, double now_s) {
   const TelemetryDecoded d = decode_telemetry(data, n);
@@ -21,8 +18,29 @@ void MonitorState::on_datagram(const std::uint8_t* data, std::size_t n, double n
     case TelemetryError::BadLength: ++c_.bad_length; return;
     case TelemetryError::BadField: ++c_.bad_field; return;
   }
+  const TelemetryFrame& f = d.frame;
+  if (!following_) {
+    following_ = true;
+    session_ = f.session_id;
+  }
+  if (f.session_id != session_) {
+    ++c_.other_session;
+    auto it = std::find_if(others_.begin(), others_.end(),
+                           [&](const OtherSession& o) { return o.session_id == f.session_id; });
+    if (it == others_.end() && others_.size() < kMaxOtherSessions) it = others_.insert(others_.end(), {f.session_id});
+    if (it != others_.end()) {
+      ++it->datagrams;
+      it->last_arrival_s = now_s;
+      it->last_t_s = f.t_s;
+    }
+    return;
+  }
+  if (have_ && f.sequence <= latest_.sequence) {
+    ++c_.out_of_order;
+    return;
+  }
   ++c_.accepted;
-  push_locked(d.frame, now_s);
+  push_locked(f, now_s);
 }
 
 void MonitorState::push(const TelemetryFrame& f, double now_s) {
@@ -31,18 +49,14 @@ void MonitorState::push(const TelemetryFrame& f, double now_s) {
 }
 
 void MonitorState::push_locked(const TelemetryFrame& f, double now_s) {
-  // A sender that restarted (sequence or flight time went back): a new flight.
-  if (have_ && !replay_ && (f.sequence < latest_.sequence || f.t_s < latest_.t_s - 1.0)) {
-    history_.clear();
-    events_.clear();
-    ++epoch_;
-    have_ = false;
-  }
-  const std::uint16_t prev_events = have_ ? latest_.event_count : 0;
-  if (f.event_count != prev_events && f.last_event[0] != 0) {
-    if (f.event_count > prev_events + 1) events_missed_ += f.event_count - prev_events - 1;
-    events_.push_back({f.t_s, std::string(f.last_event.data())});
-    if (events_.size() > kMaxEvents) events_.pop_front();
+  // A new event: a higher event count than any before (a lower one never removes events).
+  if (f.event_count > events_seen_ && f.last_event[0] != 0) {
+    events_missed_ += f.event_count - events_seen_ - 1;
+    events_seen_ = f.event_count;
+    if (events_.size() < kMaxEvents)
+      events_.push_back({f.t_s, std::string(f.last_event.data())});
+    else
+      ++events_missed_;
   }
   // At most one frame per kHistoryStepS cell of flight time.
   auto cell = [](double t) { return std::floor(t / kHistoryStepS + 1e-6); };
@@ -60,6 +74,8 @@ void MonitorState::reset() {
   std::lock_guard<std::mutex> lock(m_);
   history_.clear();
   events_.clear();
+  events_seen_ = 0;
+  events_missed_ = 0;
   ++epoch_;
   have_ = false;
 }
@@ -83,7 +99,20 @@ nlohmann::json MonitorState::state_locked(double now_s) const {
   j["counters"] = {{"datagrams", c_.datagrams},       {"accepted", c_.accepted},
                    {"rejected", c_.rejected()},       {"foreign", c_.foreign},
                    {"wrong_version", c_.wrong_version}, {"bad_length", c_.bad_length},
-                   {"bad_field", c_.bad_field}};
+                   {"bad_field", c_.bad_field},       {"other_session", c_.other_session},
+                   {"out_of_order", c_.out_of_order}};
+  // Live: the followed session and the others heard (datagrams, seconds since the last, its flight time).
+  if (replay_ || !following_)
+    j["session"] = nullptr;
+  else
+    j["session"] = format_session_id(session_);
+  nlohmann::json others = nlohmann::json::array();
+  for (const OtherSession& o : others_)
+    others.push_back({{"session", format_session_id(o.session_id)},
+                      {"datagrams", o.datagrams},
+                      {"age_s", now_s - o.last_arrival_s},
+                      {"t_s", o.last_t_s}});
+  j["other_sessions"] = others;
   nlohmann::json ev = nlohmann::json::array();
   for (const Event& e : events_) ev.push_back({{"t_s", e.t_s}, {"text", e.text}});
   j["events"] = ev;
@@ -116,6 +145,17 @@ nlohmann::json MonitorState::frames_json(long after, double now_s) const {
 MonitorCounters MonitorState::counters() const {
   std::lock_guard<std::mutex> lock(m_);
   return c_;
+}
+
+std::optional<std::uint64_t> MonitorState::session() const {
+  std::lock_guard<std::mutex> lock(m_);
+  if (!following_) return std::nullopt;
+  return session_;
+}
+
+std::vector<OtherSession> MonitorState::other_sessions() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return others_;
 }
 
 std::optional<TelemetryFrame> MonitorState::latest() const {

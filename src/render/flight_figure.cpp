@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/text_file.hpp"
 #include "render/flight_series.hpp"
 #include "render/line_plot.hpp"
 
@@ -92,6 +93,11 @@ FlightRecord read_flight_log_csv(const std::string& path) {
   long row = 1;
   while (std::getline(in, line)) {
     ++row;
+    // Rows end in '\n': a last line without one was cut while the log was written (a killed flight).
+    if (in.eof()) {
+      if (!line.empty()) io::report_cut_last_line(path, row, "flight log");
+      break;
+    }
     if (line.empty()) continue;
     const auto c = split(line);
     if (c.size() < header.size()) throw InputError(path, fmt::format("line {}", row), "fewer cells than the header");

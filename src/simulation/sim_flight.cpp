@@ -145,9 +145,15 @@ void SimFlight::run(const std::function<void(double)>& on_tick) {
     const bool go = stack_->loop().tick(t);
     if (!go || stack_->loop().fault() == Fault::Signal) break;
     plant_->advance(dt);
-    if (!o_.fast)
-      std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                std::chrono::duration<double>(plant_->time_s())));
+    if (!o_.fast) {
+      // Paced: the next tick's deadline is its flight time on the wall clock; a tick (with the
+      // plant's step) that ends after it is an overrun.
+      const auto deadline = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(plant_->time_s()));
+      const auto now = std::chrono::steady_clock::now();
+      if (now > deadline) log_.note_overrun(t, std::chrono::duration<double>(now - deadline).count());
+      std::this_thread::sleep_until(deadline);
+    }
   }
   stack_->loop().shutdown();
   // Error statistics over the trajectory itself, not the take-off and landing around it.

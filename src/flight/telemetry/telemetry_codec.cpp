@@ -17,6 +17,28 @@ const char* to_string(TelemetryRadioLink l) {
   return "unknown";
 }
 
+std::string format_session_id(std::uint64_t id) {
+  static const char* hex = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int k = 15; k >= 0; --k, id >>= 4) s[std::size_t(k)] = hex[id & 15];
+  return s;
+}
+
+bool parse_session_id(const std::string& text, std::uint64_t& id) {
+  std::size_t b = text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X') ? 2 : 0;
+  if (text.size() - b < 1 || text.size() - b > 16) return false;
+  std::uint64_t v = 0;
+  for (; b < text.size(); ++b) {
+    const char c = text[b];
+    const int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+    if (d < 0) return false;
+    v = v << 4 | std::uint64_t(d);
+  }
+  if (v == 0) return false;
+  id = v;
+  return true;
+}
+
 const char* to_string(TelemetryError e) {
   switch (e) {
     case TelemetryError::None: return "none";
@@ -147,6 +169,8 @@ std::size_t encode_telemetry(const TelemetryFrame& f, std::uint8_t* out, std::si
   w.f32s(f.rpm, kArms1, kArmsAll);
   const int lq = f.radio_link_quality_pct;
   w.u8(lq >= 0 && lq <= 254 ? std::uint8_t(lq) : std::uint8_t(255));
+  // Version 3: the session.
+  w.u64(f.session_id);
   return n;
 }
 
@@ -198,7 +222,7 @@ TelemetryDecoded decode_telemetry(const std::uint8_t* data, std::size_t n) {
     d.error = TelemetryError::BadField;
     return d;
   }
-  const std::size_t tail = d.version >= 2 ? kTelemetryTailBytes : 0;
+  const std::size_t tail = telemetry_tail_bytes(d.version);
   if (kTelemetryFixedBytes + event_len + tail != n) {
     d.error = TelemetryError::BadLength;
     return d;
@@ -221,6 +245,7 @@ TelemetryDecoded decode_telemetry(const std::uint8_t* data, std::size_t n) {
     const std::uint8_t lq = r.u8();
     f.radio_link_quality_pct = lq == 255 ? std::int16_t(-1) : std::int16_t(lq);
   }
+  if (d.version >= 3) f.session_id = r.u64();
   const std::size_t max_arms = d.version >= 2 ? kArmsAll : kArms1;
   if (!std::isfinite(f.t_s) || f.arm_count > max_arms || f.allocator_status > 2) {
     d.error = TelemetryError::BadField;

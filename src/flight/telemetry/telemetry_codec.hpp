@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace momav {
 
@@ -60,18 +61,31 @@ struct TelemetryFrame {
   // Version 2: the receiver's uplink link quality in percent (CRSF link
   // statistics), -1 when none was reported (SBUS, no remote, version 1).
   std::int16_t radio_link_quality_pct = -1;
+  // Version 3: the sender's session, a random number drawn once per flight (never 0), so a
+  // receiver tells two flights (two drones, a restarted one) apart; 0 in versions 1-2.
+  std::uint64_t session_id = 0;
 };
+
+// A session id as 16 lowercase hex digits, and back (accepts an optional 0x; false when malformed or 0).
+std::string format_session_id(std::uint64_t id);
+bool parse_session_id(const std::string& text, std::uint64_t& id);
 
 inline constexpr char kTelemetryMagic[4] = {'M', 'T', 'L', 'M'};
 // Version 2 appends after the event text the per-arm values of arms 6-11
 // (throttle, arm_setpoint_rad, arm_angle_rad, current_A, rpm: 6 floats each,
 // 120 bytes), then one byte of radio link quality (percent, 255 = not
-// reported). Version 1 (six arms, no link quality) is still decoded.
-inline constexpr std::uint16_t kTelemetryVersion = 2;
+// reported). Version 3 appends the session id (u64). Versions 1 (six arms,
+// no link quality) and 2 (no session) are still decoded.
+inline constexpr std::uint16_t kTelemetryVersion = 3;
 // Fixed part of a version-1 datagram; the event text (event_len bytes) follows.
 inline constexpr std::size_t kTelemetryFixedBytes = 249;
 inline constexpr std::size_t kTelemetryArmsExtensionBytes = 5 * 4 * (TelemetryFrame::kArms - TelemetryFrame::kArmsVersion1);
-inline constexpr std::size_t kTelemetryTailBytes = kTelemetryArmsExtensionBytes + 1;  // version 2's bytes after the text
+inline constexpr std::size_t kTelemetryTailBytesV2 = kTelemetryArmsExtensionBytes + 1;  // version 2's bytes after the text
+inline constexpr std::size_t kTelemetryTailBytes = kTelemetryTailBytesV2 + 8;          // version 3's: + session id
+// Bytes after the event text in a datagram of `version` (1..kTelemetryVersion).
+constexpr std::size_t telemetry_tail_bytes(std::uint16_t version) {
+  return version >= 3 ? kTelemetryTailBytes : version == 2 ? kTelemetryTailBytesV2 : 0;
+}
 inline constexpr std::size_t kTelemetryMaxBytes =
     kTelemetryFixedBytes + TelemetryFrame::kMaxEventChars - 1 + kTelemetryTailBytes;
 

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <chrono>
 #include <netdb.h>
+#include <random>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -49,6 +51,11 @@ TelemetrySender::TelemetrySender(const std::string& url, double rate_hz, const s
     throw InputError("", option, "cannot open UDP socket to " + url + ": " + std::strerror(e));
   }
   ::freeaddrinfo(res);
+  // The session: 64 random bits (the kernel's entropy, mixed with the clock in case it is weak).
+  std::random_device rd;
+  std::uint64_t id = (std::uint64_t(rd()) << 32) ^ std::uint64_t(rd()) ^
+                     std::uint64_t(std::chrono::steady_clock::now().time_since_epoch().count()) * 0x9E3779B97F4A7C15ULL;
+  frame_.session_id = id ? id : 1;
 }
 
 TelemetrySender::~TelemetrySender() {

@@ -40,6 +40,8 @@ class TelemetrySender final : public TickObserver {
   long dropped() const { return dropped_; }  // socket would block
   long errors() const { return errors_; }    // other send failures (e.g. connection refused: nobody listening)
   const std::string& url() const { return url_; }
+  // This flight's session (TelemetryFrame::session_id): random, drawn once in the constructor, never 0.
+  std::uint64_t session_id() const { return frame_.session_id; }
   double rate_hz() const { return 1.0 / period_s_; }
 
  private:

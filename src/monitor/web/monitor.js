@@ -78,6 +78,14 @@ function updateBar() {
   $('counters').textContent = 'datagrams ' + c.accepted + ' ok, ' + c.rejected + ' rejected' +
       (c.rejected ? ' (' + c.foreign + ' foreign, ' + c.wrong_version + ' version, ' + c.bad_length + ' length, ' + c.bad_field + ' field)' : '') +
       (s.sender_dropped ? ', ' + s.sender_dropped + ' dropped by sender' : '');
+  // The followed flight's session and the other flights heard (never mixed into this one).
+  const others = s.other_sessions || [];
+  const sess = $('session');
+  sess.textContent = s.session ? 'session ' + s.session + (others.length
+      ? ', ' + c.other_session + ' datagrams of ' + others.length + ' other session' + (others.length > 1 ? 's' : '') +
+        ' ignored (' + others.map(o => o.session).join(', ') + ')'
+      : '') : '';
+  sess.className = 'field small' + (others.length ? ' warn' : '');
   const list = $('eventlist');
   const ev = s.events || [];
   if (list.childElementCount !== ev.length || (ev.length && list.lastChild.textContent !== ev[ev.length - 1].text)) {

@@ -47,6 +47,7 @@ TelemetryFrame sample_frame() {
   f.compute_us = 3.0f;
   std::snprintf(f.last_event.data(), f.last_event.size(), "t=1.000 s: armed");
   f.radio_link_quality_pct = 87;
+  f.session_id = 0x0123456789abcdefULL;
   return f;
 }
 
@@ -67,11 +68,11 @@ float f32_at(const std::vector<std::uint8_t>& b, std::size_t off) {
 TEST(TelemetryCodec, DocumentedLayout) {
   const TelemetryFrame f = sample_frame();
   const auto b = encode(f);
-  // docs/monitor.md: 249 fixed bytes + the event text + arms 6-11 (120 bytes) + the link quality.
+  // docs/monitor.md: 249 fixed bytes + the event text + arms 6-11 (120 bytes) + the link quality + the session.
   const std::size_t len = std::strlen("t=1.000 s: armed");
-  ASSERT_EQ(b.size(), 249u + len + 120u + 1u);
+  ASSERT_EQ(b.size(), 249u + len + 120u + 1u + 8u);
   EXPECT_EQ(std::memcmp(b.data(), "MTLM", 4), 0);
-  EXPECT_EQ(b[4], 2);  // version 2, little-endian u16
+  EXPECT_EQ(b[4], 3);  // version 3, little-endian u16
   EXPECT_EQ(b[5], 0);
   EXPECT_EQ(b[6] | b[7] << 8, int(b.size()));
   EXPECT_EQ(b[8], 0x04);  // sequence
@@ -105,7 +106,10 @@ TEST(TelemetryCodec, DocumentedLayout) {
   EXPECT_EQ(f32_at(b, 244), 3.0f);
   EXPECT_EQ(b[248], std::strlen("t=1.000 s: armed"));
   EXPECT_EQ(std::memcmp(&b[249], "t=1.000 s: armed", b[248]), 0);
-  EXPECT_EQ(b.back(), 87);  // radio link quality, %
+  EXPECT_EQ(b[249 + len + 120], 87);  // radio link quality, %
+  // Version 3: the session id, little-endian u64, last.
+  const std::uint8_t session[8] = {0xef, 0xcd, 0xab, 0x89, 0x67, 0x45, 0x23, 0x01};
+  EXPECT_EQ(std::memcmp(&b[249 + len + 121], session, 8), 0);
   // Version 2's tail: arms 6-11 of throttle, arm_setpoint_rad, arm_angle_rad, current_A, rpm.
   const std::size_t tail = 249 + len;
   for (int k = 0; k < 6; ++k) {
@@ -140,6 +144,35 @@ TEST(TelemetryCodec, VersionOneDatagramsOfSixArmsStillDecode) {
   EXPECT_EQ(decode_telemetry(v1.data(), v1.size()).error, TelemetryError::BadField);
 }
 
+// A version-2 datagram (no session id) as senders before version 3 send it: session 0.
+TEST(TelemetryCodec, VersionTwoDatagramsWithoutSessionStillDecode) {
+  const TelemetryFrame f = sample_frame();
+  std::vector<std::uint8_t> v2 = encode(f);
+  v2.resize(v2.size() - 8);  // drop the session id
+  v2[4] = 2;
+  v2[6] = std::uint8_t(v2.size() & 0xFF);
+  v2[7] = std::uint8_t(v2.size() >> 8);
+  const TelemetryDecoded d = decode_telemetry(v2.data(), v2.size());
+  ASSERT_TRUE(d.ok()) << to_string(d.error);
+  EXPECT_EQ(d.version, 2);
+  EXPECT_EQ(d.frame.session_id, 0u);
+  EXPECT_EQ(d.frame.radio_link_quality_pct, 87);
+  EXPECT_EQ(d.frame.throttle, f.throttle);
+  // The same bytes claiming version 3 are 8 bytes short.
+  v2[4] = 3;
+  EXPECT_EQ(decode_telemetry(v2.data(), v2.size()).error, TelemetryError::BadLength);
+}
+
+TEST(TelemetryCodec, SessionIdsPrintAndParseAsHex) {
+  EXPECT_EQ(format_session_id(0x0123456789abcdefULL), "0123456789abcdef");
+  std::uint64_t id = 0;
+  ASSERT_TRUE(parse_session_id("0123456789ABCDEF", id));
+  EXPECT_EQ(id, 0x0123456789abcdefULL);
+  ASSERT_TRUE(parse_session_id("0x2a", id));
+  EXPECT_EQ(id, 42u);
+  for (const char* bad : {"", "0x", "0", "12345678901234567", "xyz", "12 3", "-1"}) EXPECT_FALSE(parse_session_id(bad, id)) << bad;
+}
+
 TEST(TelemetryCodec, TwelveArmsRoundTrip) {
   TelemetryFrame f = sample_frame();
   f.arm_count = 12;
@@ -156,8 +189,9 @@ TEST(TelemetryCodec, RoundTripIsLossless) {
   const auto b = encode(f);
   const TelemetryDecoded d = decode_telemetry(b.data(), b.size());
   ASSERT_TRUE(d.ok()) << to_string(d.error);
-  EXPECT_EQ(d.version, 2);
+  EXPECT_EQ(d.version, 3);
   const TelemetryFrame& g = d.frame;
+  EXPECT_EQ(g.session_id, f.session_id);
   EXPECT_EQ(g.radio_link_quality_pct, f.radio_link_quality_pct);
   EXPECT_EQ(g.sequence, f.sequence);
   EXPECT_EQ(g.sender_dropped, f.sender_dropped);
@@ -214,7 +248,7 @@ TEST(TelemetryCodec, RejectsEveryTruncationAndPadding) {
 
 TEST(TelemetryCodec, RejectsWrongVersionAndForeignMagic) {
   auto b = encode(sample_frame());
-  for (int v : {0, 3, 255, 0x0100}) {
+  for (int v : {0, 4, 255, 0x0100}) {
     auto w = b;
     w[4] = std::uint8_t(v & 0xFF);
     w[5] = std::uint8_t(v >> 8);
