@@ -376,11 +376,11 @@ TEST(CmdFlyRemote, ReplaysACrsfByteLogAsTheTransmitter) {
   std::ifstream csv(dir + "/f.csv");
   std::string header, line, last;
   std::getline(csv, header);
-  EXPECT_EQ(header.substr(header.size() - std::string("radio_link,radio_link_quality_pct").size()),
-            "radio_link,radio_link_quality_pct");
+  EXPECT_EQ(header.substr(header.size() - std::string("radio_link,radio_link_quality_pct,tick_overruns").size()),
+            "radio_link,radio_link_quality_pct,tick_overruns");
   bool saw_ok100 = false, saw_zero = false;
   while (std::getline(csv, line)) {
-    saw_ok100 |= line.size() > 7 && line.substr(line.size() - 7) == ",ok,100";
+    saw_ok100 |= line.find(",ok,100,") != std::string::npos;
     saw_zero |= line.find(",no_link_quality,0") != std::string::npos;
   }
   EXPECT_TRUE(saw_ok100);

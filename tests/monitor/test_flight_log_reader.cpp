@@ -106,7 +106,12 @@ TEST(FlightLogReader, RejectsBrokenFilesNamingThePlace) {
   bad.replace(bad.find(',') + 1, 8, "flying,X");
   EXPECT_NE(message(header + "\n" + bad + "\n").find("line 2"), std::string::npos);
   EXPECT_THROW(read_flight_log_csv(temp_path("does-not-exist.csv")), InputError);
-  // The last columns are the radio link state and its quality (empty: not reported), by name.
+  // The last column is the tick overrun count; logs written before it existed still replay.
+  ASSERT_EQ(header.substr(header.rfind(',') + 1), "tick_overruns");
+  header = header.substr(0, header.rfind(','));
+  row = row.substr(0, row.rfind(','));
+  EXPECT_EQ(message(header + "\n" + row + "\n"), "accepted");
+  // Before it, the radio link state and its quality (empty: not reported), by name.
   ASSERT_EQ(header.substr(header.rfind(',') + 1), "radio_link_quality_pct");
   const std::string h1 = header.substr(0, header.rfind(','));
   ASSERT_EQ(h1.substr(h1.rfind(',') + 1), "radio_link");

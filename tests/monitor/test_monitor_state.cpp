@@ -1,6 +1,7 @@
 // The monitor's state: what /state.json says for a stream that runs, stops
 // (no data after 0.4 s) and restarts; rejected datagrams counted by kind and
-// ignored; events collected; the plots' history windowed and thinned.
+// ignored; events collected and never erased; one session followed; the
+// plots' history windowed and thinned.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -14,8 +15,12 @@ using namespace momav::monitor;
 
 namespace {
 
-std::vector<std::uint8_t> datagram(double t, std::uint32_t seq, std::uint16_t events = 0, const char* text = "") {
+constexpr std::uint64_t kSession = 0x1111222233334444ULL;
+
+std::vector<std::uint8_t> datagram(double t, std::uint32_t seq, std::uint16_t events = 0, const char* text = "",
+                                   std::uint64_t session = kSession) {
   TelemetryFrame f;
+  f.session_id = session;
   f.t_s = t;
   f.sequence = seq;
   f.arm_state = 1;
@@ -82,7 +87,7 @@ TEST(MonitorState, CountsAndIgnoresMalformedDatagrams) {
   EXPECT_EQ(j["counters"]["rejected"], 504);
 }
 
-TEST(MonitorState, CollectsEventsAndResetsOnANewFlight) {
+TEST(MonitorState, CollectsEventsAndNoDatagramErasesThem) {
   MonitorState s;
   auto a = datagram(0.0, 1, 1, "t=0.000 s: armed");
   auto b = datagram(0.02, 2, 1, "t=0.000 s: armed");
@@ -95,14 +100,94 @@ TEST(MonitorState, CollectsEventsAndResetsOnANewFlight) {
   EXPECT_EQ(j["events"][0]["text"], "t=0.000 s: armed");
   EXPECT_EQ(j["events"][1]["t_s"], 0.04);
   EXPECT_EQ(j["events_missed"], 1);  // event 2 was never seen
+  EXPECT_EQ(j["session"], "1111222233334444");
   const long epoch = j["epoch"];
-  // The sender restarted: sequence and time start again.
-  auto d = datagram(0.0, 1);
-  s.on_datagram(d.data(), d.size(), 2.0);
-  j = s.state_json(2.0);
-  EXPECT_EQ(j["epoch"], epoch + 1);
-  EXPECT_EQ(j["events"].size(), 0u);
-  EXPECT_EQ(s.frames_json(-1, 2.0)["frames"].size(), 1u);
+  const std::size_t frames = s.frames_json(-1, 1.05)["frames"].size();
+  // Crafted to clear the list: the same session, the sequence and time back to the start (what a
+  // restarted sender looked like before sessions), and no events.
+  auto restart = datagram(0.0, 1);
+  s.on_datagram(restart.data(), restart.size(), 2.0);
+  // The same session with a newer sequence but event count 0 and no text; then a lower count with a text.
+  auto zero = datagram(0.06, 4, 0, "");
+  s.on_datagram(zero.data(), zero.size(), 2.01);
+  auto lower = datagram(0.08, 5, 1, "t=0.080 s: fake event");
+  s.on_datagram(lower.data(), lower.size(), 2.02);
+  j = s.state_json(2.05);
+  EXPECT_EQ(j["epoch"], epoch);
+  ASSERT_EQ(j["events"].size(), 2u);
+  EXPECT_EQ(j["events"][1]["text"], "t=0.040 s: FAULT stale_pose: ...");
+  EXPECT_EQ(j["counters"]["out_of_order"], 1);
+  EXPECT_EQ(s.frames_json(-1, 2.05)["frames"].size(), frames + 2);  // the two newer frames are plotted
+  // The next real event is taken.
+  auto d = datagram(0.10, 6, 4, "t=0.100 s: landing");
+  s.on_datagram(d.data(), d.size(), 2.1);
+  j = s.state_json(2.1);
+  ASSERT_EQ(j["events"].size(), 3u);
+  EXPECT_EQ(j["events"][2]["text"], "t=0.100 s: landing");
+}
+
+// Two senders (two drones, or a flight restarted while the first still sends) into one monitor:
+// it follows the first session, counts the other's datagrams and never shows them.
+TEST(MonitorState, FollowsOneSessionAndCountsTheOthers) {
+  constexpr std::uint64_t kOther = 0x9999aaaabbbbccccULL;
+  MonitorState s;
+  int mine = 0, theirs = 0;
+  for (int k = 0; k < 200; ++k) {
+    // Interleaved: ours at 1.000 + k/100 s flight time and z = 1; theirs starting again at t = 0, 3 events.
+    const auto a = datagram(1.0 + 0.01 * k, std::uint32_t(k + 1), 1, "t=0.000 s: armed");
+    s.on_datagram(a.data(), a.size(), 10.0 + 0.01 * k);
+    ++mine;
+    if (k % 2 == 0) {
+      auto b = datagram(0.01 * k, std::uint32_t(k / 2 + 1), 3, "t=0.500 s: FAULT of the other flight", kOther);
+      s.on_datagram(b.data(), b.size(), 10.0 + 0.01 * k + 0.001);
+      ++theirs;
+    }
+  }
+  const auto j = s.frames_json(-1, 12.0);
+  const auto& st = j["state"];
+  EXPECT_EQ(st["session"], "1111222233334444");
+  EXPECT_EQ(st["counters"]["accepted"], mine);
+  EXPECT_EQ(st["counters"]["other_session"], theirs);
+  ASSERT_EQ(st["other_sessions"].size(), 1u);
+  EXPECT_EQ(st["other_sessions"][0]["session"], "9999aaaabbbbcccc");
+  EXPECT_EQ(st["other_sessions"][0]["datagrams"], theirs);
+  ASSERT_EQ(st["events"].size(), 1u);
+  EXPECT_EQ(st["events"][0]["text"], "t=0.000 s: armed");
+  EXPECT_DOUBLE_EQ(st["t_s"].get<double>(), 1.0 + 0.01 * 199);
+  // Every plotted frame is ours: flight time from 1 s on, strictly increasing.
+  double prev = 0;
+  for (const auto& f : j["frames"]) {
+    EXPECT_GE(f["t_s"].get<double>(), 1.0);
+    EXPECT_GT(f["t_s"].get<double>(), prev);
+    prev = f["t_s"];
+  }
+
+  // Told which one to follow (--session): the other sender's datagrams, even the first, are only counted.
+  MonitorState chosen(false, kOther);
+  const auto a = datagram(5.0, 1, 0, "", kSession);
+  chosen.on_datagram(a.data(), a.size(), 1.0);
+  EXPECT_EQ(chosen.state_json(1.0)["status"], "no_data");
+  const auto b = datagram(2.0, 1, 0, "", kOther);
+  chosen.on_datagram(b.data(), b.size(), 1.1);
+  EXPECT_EQ(chosen.state_json(1.1)["t_s"], 2.0);
+  EXPECT_EQ(chosen.counters().other_session, 1);
+  EXPECT_EQ(chosen.state_json(1.1)["session"], "9999aaaabbbbcccc");
+}
+
+// Versions 1-2 carry no session (0): such a sender is followed as session 0, with the same rules.
+TEST(MonitorState, SendersWithoutSessionAreOneSession) {
+  MonitorState s;
+  auto a = datagram(1.0, 10, 1, "t=1.000 s: armed", 0);
+  a.resize(a.size() - 8);  // version 2: no session id
+  a[4] = 2;
+  a[6] = std::uint8_t(a.size() & 0xFF);
+  a[7] = std::uint8_t(a.size() >> 8);
+  s.on_datagram(a.data(), a.size(), 1.0);
+  EXPECT_EQ(s.counters().accepted, 1);
+  EXPECT_EQ(s.state_json(1.0)["session"], "0000000000000000");
+  const auto v3 = datagram(1.1, 11, 1, "t=1.000 s: armed");  // a version-3 sender: another session
+  s.on_datagram(v3.data(), v3.size(), 1.1);
+  EXPECT_EQ(s.counters().other_session, 1);
 }
 
 TEST(MonitorState, HistoryKeepsTheLastSecondsThinnedTo100PerSecond) {

@@ -327,7 +327,7 @@ TEST(TelemetryCodec, LinkQualityNotReportedTravelsAs255) {
   for (int lq : {-1, 0, 100}) {
     f.radio_link_quality_pct = std::int16_t(lq);
     const auto b = encode(f);
-    EXPECT_EQ(b.back(), lq < 0 ? 255 : lq);
+    EXPECT_EQ(b[b.size() - 9], lq < 0 ? 255 : lq);  // before the 8-byte session id
     EXPECT_EQ(decode_telemetry(b.data(), b.size()).frame.radio_link_quality_pct, lq);
   }
 }
