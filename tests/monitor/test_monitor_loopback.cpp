@@ -12,6 +12,7 @@
 #include <netinet/in.h>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <regex>
 #include <sys/socket.h>
 
 #include "flight/telemetry/telemetry_codec.hpp"
@@ -138,7 +139,7 @@ TEST(MonitorLoopback, StateFollowsASimulatedFlightAndTheFlightLog) {
   auto truncated = good;
   truncated.resize(good.size() / 2);
   auto version = good;
-  version[4] = 3;  // a version newer than the decoder knows
+  version[4] = kTelemetryVersion + 1;  // a version newer than the decoder knows
   std::mt19937 rng(3);
   std::vector<std::uint8_t> noise(300);
   for (auto& x : noise) x = std::uint8_t(rng());
@@ -153,5 +154,46 @@ TEST(MonitorLoopback, StateFollowsASimulatedFlightAndTheFlightLog) {
   EXPECT_EQ(bad["counters"]["foreign"], 2);        // random bytes, and 9000 bytes of 'M' (no MTLM magic)
   EXPECT_EQ(bad["t_s"], after["t_s"]);  // still the flight's last frame
   EXPECT_EQ(mon.child->stop(), 130);
+  fs::remove_all(dir);
+}
+
+// Two flights into one monitor (a second drone, or the drone flown again while the monitor still runs):
+// it stays on the first flight's session, counts the second's datagrams apart, and mixes nothing.
+TEST(MonitorLoopback, ASecondFlightIsCountedApartNeverMixedIn) {
+  const fs::path dir = temp_dir("loopback_sessions");
+  test::MonitorProcess mon(dir.string(), {"--listen", "0"});
+  ASSERT_GT(mon.udp, 0) << test::read_text(mon.err);
+  httplib::Client http("127.0.0.1", mon.http);
+  http.set_read_timeout(2, 0);
+  const std::string url = "udp://127.0.0.1:" + std::to_string(mon.udp);
+  auto fly = [&](const std::string& args) {
+    const auto r = test::run_momav("fly --sim --fast --no-log --json --telemetry " + url + " " + args);
+    std::smatch m;
+    const std::regex re("session ([0-9a-f]{16})");
+    EXPECT_TRUE(std::regex_search(r.err, m, re)) << r.err;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the monitor has read everything
+    return std::make_pair(nlohmann::json::parse(r.out), m.size() > 1 ? m[1].str() : std::string());
+  };
+  const auto [a, session_a] = fly("--trajectory hold --rest 1");
+  const auto [b, session_b] = fly("--trajectory position-sweep --rest 0.5 --duration 2");
+  ASSERT_NE(session_a, session_b);
+  const auto r = http.Get("/state.json");
+  ASSERT_TRUE(r && r->status == 200);
+  const auto st = nlohmann::json::parse(r->body);
+  EXPECT_EQ(st["session"], session_a);
+  // Still the first flight's end: its last event and its flight time (the second flew only 2 s + landing).
+  const auto& events = st["events"];
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.back()["text"], a["events"].back());
+  EXPECT_NEAR(st["t_s"].get<double>(), a["duration_s"].get<double>(), 0.03);
+  for (const auto& e : events) EXPECT_EQ(e["text"].get<std::string>().find("time limit"), std::string::npos) << e;
+  // The second flight's datagrams: counted under its session, at least 50 per flight second.
+  ASSERT_EQ(st["other_sessions"].size(), 1u);
+  EXPECT_EQ(st["other_sessions"][0]["session"], session_b);
+  EXPECT_GE(st["counters"]["other_session"].get<double>(), 50 * b["duration_s"].get<double>() - 5);
+  EXPECT_EQ(st["other_sessions"][0]["datagrams"], st["counters"]["other_session"]);
+  EXPECT_EQ(st["counters"]["rejected"], 0);
+  EXPECT_EQ(mon.child->stop(), 130);
+  EXPECT_NE(test::read_text(mon.err).find("followed session " + session_a), std::string::npos) << test::read_text(mon.err);
   fs::remove_all(dir);
 }
