@@ -1,5 +1,7 @@
 #include "flight/onboard_flight.hpp"
 
+#include "flight/tick_pacer.hpp"
+
 #include <poll.h>
 #include <unistd.h>
 
@@ -94,9 +96,7 @@ bool OnboardFlight::run() {
     std::fprintf(stderr, "momav fly: arm with the transmitter's arm switch (sticks nominal); Ctrl-C stops (throttle 0)\n");
   else
     std::fprintf(stderr, "momav fly: type 'arm' or 'disarm' and Enter; Ctrl-C stops (throttle 0)\n");
-  using clock = std::chrono::steady_clock;
-  const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(1.0 / o_.stack.loop.rate_hz));
-  auto next = clock::now();
+  TickPacer pacer(o_.stack.loop.rate_hz, std::chrono::steady_clock::now());
   // At the time limit a flight in the air lands; it has kOnboardLandingBudgetS to touch down.
   bool landing_requested = false;
   for (;;) {
@@ -108,15 +108,10 @@ bool OnboardFlight::run() {
     if (!radio_) poll_stdin();
     const double t = elapsed_s();
     if (!loop.tick(t) || loop.fault() == Fault::Signal) break;
-    next += period;
-    // A tick that ends after the next tick's deadline is an overrun (counted in the log). The next
-    // tick then starts at once; after more than a period late the schedule restarts from now
-    // instead of running the missed ticks back to back.
-    const auto now = clock::now();
-    if (now > next) {
-      log_.note_overrun(t, std::chrono::duration<double>(now - next).count());
-      if (now - next > period) next = now;
-    }
+    // A tick that ends after the next tick's deadline is an overrun, counted in the log.
+    double late_s = 0;
+    const auto next = pacer.next(std::chrono::steady_clock::now(), late_s);
+    if (late_s > 0) log_.note_overrun(t, late_s);
     std::this_thread::sleep_until(next);
   }
   loop.shutdown();
