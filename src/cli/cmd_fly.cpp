@@ -448,7 +448,7 @@ void run(const Args& a) {
     throw InputError("", "--arm", "with a transmitter, arming is by its arm switch only");
   if (!a.link_loss.empty()) parse_link_loss_reaction(a.link_loss, "", "--link-loss");
   if (!a.sim && !a.inject.empty()) throw InputError("", "--inject", "only with --sim");
-  if (a.realtime != 0 && (a.realtime < 1 || a.realtime > 99))
+  if ((a.realtime != 0 || a.was_given("--realtime")) && (a.realtime < 1 || a.realtime > 99))
     throw InputError("", "--realtime", fmt::format("priority must be 1..99, got {}", a.realtime));
   if (a.cpu < -1 || a.cpu >= CPU_SETSIZE) throw InputError("", "--cpu", fmt::format("expected a CPU number, got {}", a.cpu));
   if (a.fast && (a.realtime != 0 || a.cpu >= 0))
@@ -499,7 +499,7 @@ void setup(CLI::App& parent) {
       ->capture_default_str();
   c->add_option("--inject", a->inject,
                 "simulation: inject a failure, motor-out:ARM@T_S or arm-jam:ARM@T_S (repeatable)");
-  c->add_flag("--realtime{" + std::to_string(kDefaultRealtimePriority) + "}", a->realtime,
+  a->given["--realtime"] = c->add_flag("--realtime{" + std::to_string(kDefaultRealtimePriority) + "}", a->realtime,
               "flight loop at SCHED_FIFO priority PRIO (--realtime=PRIO, default " +
                   std::to_string(kDefaultRealtimePriority) +
                   "), memory locked; needs root, CAP_SYS_NICE or an rtprio limit");
