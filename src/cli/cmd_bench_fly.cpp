@@ -56,6 +56,7 @@ void run(const Args& a) {
   std::unique_ptr<SimFlight> f;
   std::unique_ptr<TelemetrySender> telemetry;
   std::vector<double> us, t_s;
+  double worst_us = 0;  // the slowest armed tick of any run, as measured (preemption included)
   for (int rep = 0; rep < a.repeat; ++rep) {
     f = std::make_unique<SimFlight>(o, sp);
     if (!a.telemetry.empty()) {
@@ -66,6 +67,7 @@ void run(const Args& a) {
     std::size_t k = 0;
     for (const auto& r : f->log().rows()) {
       if (r.state != std::uint8_t(ArmState::Armed)) continue;
+      worst_us = std::max(worst_us, double(r.compute_us));
       if (rep == 0) {
         us.push_back(r.compute_us), t_s.push_back(r.t_s);
       } else {
@@ -95,6 +97,7 @@ void run(const Args& a) {
                 {"rate_hz", a.rate},
                 {"repeat", a.repeat},
                 {"compute_us", {{"p50", p50}, {"p99", p99}, {"max", mx}}},
+                {"worst_tick_us", worst_us},
                 {"period_us", period_us},
                 {"free_fraction_p99", free_p99},
                 {"free_fraction_max", 1.0 - mx / period_us},
@@ -117,6 +120,8 @@ void run(const Args& a) {
     std::cout << fmt::format("flight loop ({} allocator, {} ticks of {}): compute per tick p50 {:.1f} us, p99 {:.1f} us, "
                              "max {:.1f} us\n",
                              a.allocator, us.size(), a.trajectory, p50, p99, mx)
+              << fmt::format("worst tick as measured (any run, preemption included): {:.1f} us{}\n", worst_us,
+                             a.repeat > 1 ? " (--repeat 1 for the max of one run)" : "")
               << fmt::format("{:.0f} Hz period {:.0f} us: {:.1f} % free at p99 ({:.1f} % at max) -> {}\n", a.rate,
                              period_us, 100 * free_p99, 100 * (1.0 - mx / period_us), ok ? "PASS (> 90 %)" : "FAIL");
     if (!a.inject.empty())
@@ -145,7 +150,7 @@ void setup(CLI::App& parent) {
       ->capture_default_str();
   c->add_option("--repeat", a->repeat,
                  "fly the (deterministic) flight this many times and keep each tick's least compute time "
-                 "(filters ticks the OS preempted)")
+                 "(filters ticks the OS preempted); 1: every tick as measured, max = the true worst tick")
       ->capture_default_str();
   c->add_option("--inject", a->inject,
                  "inject a failure, motor-out:ARM@T_S or arm-jam:ARM@T_S (repeatable): measures the ticks of the "
