@@ -16,6 +16,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "monitor/monitor_server.hpp"
@@ -224,4 +225,63 @@ TEST(MonitorServerLimits, RestartsOnTheSamePortAtOnce) {
   // A second server on a port in use is still refused (no silent sharing).
   MonitorState other;
   EXPECT_THROW(MonitorServer(o, other, nullptr), std::exception);
+}
+
+// A client that asks for big responses and never reads them (a stuck or hostile browser tab) holds a
+// server thread only until the write time-out: the polls are answered meanwhile, and the server then
+// drops the connection without sending the rest.
+TEST(MonitorServerLimits, AClientThatNeverReadsIsDroppedAfterTheWriteTimeOut) {
+  Served s;
+  httplib::Client probe("127.0.0.1", s.port());
+  const auto asset = probe.Get("/three/three.min.js");
+  ASSERT_TRUE(asset && asset->status == 200);
+  const std::size_t one = asset->body.size();
+  ASSERT_GT(one, 100000u);  // larger than the socket buffers of a reader that never reads
+  std::vector<int> stuck;
+  for (int k = 0; k < 8; ++k) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    const int small = 4096;
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);  // before connect: a small window
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(std::uint16_t(s.port()));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    std::string req;
+    for (int r = 0; r < 8; ++r) req += "GET /three/three.min.js HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+    ASSERT_GT(::send(fd, req.data(), req.size(), MSG_NOSIGNAL), 0);
+    stuck.push_back(fd);
+  }
+  const double t0 = now_s();
+  double worst = 0;
+  for (int k = 0; k < 10; ++k) {
+    const double t = timed_state_get(s.port());
+    ASSERT_GT(t, 0) << "poll " << k << " failed beside 8 clients that never read";
+    worst = std::max(worst, t);
+  }
+  EXPECT_LT(worst, 0.5);
+  // After the write time-out each stuck connection is closed: reading it now gives what the kernel
+  // buffered, then the end, well short of the eight responses asked for.
+  // (The server first fills its socket buffer, up to 4 MB on Linux loopback, then waits the time-out.)
+  const double wait = 2 * MonitorServerOptions{}.write_timeout_s + 2.0 - (now_s() - t0);
+  if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+  for (int fd : stuck) {
+    std::string got;
+    bool closed = false;
+    const double end = now_s() + 10.0;
+    char buf[65536];
+    while (now_s() < end) {
+      pollfd p{fd, POLLIN, 0};
+      if (::poll(&p, 1, 50) <= 0) continue;
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) {
+        closed = true;
+        break;
+      }
+      got.append(buf, std::size_t(n));
+    }
+    EXPECT_TRUE(closed) << "a connection that never read was not dropped (" << got.size() << " bytes)";
+    EXPECT_LT(got.size(), 8 * one);
+    ::close(fd);
+  }
 }
