@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <memory>
 #include <thread>
 
 #include "simulation/sim_flight.hpp"
@@ -26,19 +27,31 @@ struct Staller final : TickObserver {
   }
 };
 
+// Hovering at (0, 0, 1) m for `duration_s`, paced in real time or --fast.
+struct HoldFlight {
+  TrajectorySetpoints sp;
+  SimFlightOptions o;
+  std::unique_ptr<SimFlight> f;
+  HoldFlight(bool fast, double duration_s) : sp(SetpointTrajectory(TrajectoryKind::Hold, options())) {
+    o.airframe = test::geometry("momav");
+    o.hardware = test::repo_dir() + "/configs/hardware/momav.yaml";
+    o.fast = fast;
+    o.max_duration_s = duration_s;
+    f = std::make_unique<SimFlight>(o, sp);
+  }
+  static SetpointTrajectoryOptions options() {
+    SetpointTrajectoryOptions to;
+    to.rest_s = 0.5;
+    to.origin_m = Eigen::Vector3d(0, 0, 1);
+    return to;
+  }
+};
+
 }  // namespace
 
 TEST(TickOverruns, AStalledTickOfAPacedFlightIsCountedInTheLog) {
-  SetpointTrajectoryOptions to;
-  to.rest_s = 0.5;
-  to.origin_m = Eigen::Vector3d(0, 0, 1);
-  TrajectorySetpoints sp{SetpointTrajectory(TrajectoryKind::Hold, to)};
-  SimFlightOptions o;
-  o.airframe = test::geometry("momav");
-  o.hardware = test::repo_dir() + "/configs/hardware/momav.yaml";
-  o.fast = false;  // paced: each tick has a deadline on the wall clock
-  o.max_duration_s = 1.0;
-  SimFlight f(o, sp);
+  HoldFlight h(false, 1.0);  // paced: each tick has a deadline on the wall clock
+  SimFlight& f = *h.f;
   // A 22 ms stall at 250 Hz: the stalled tick and the ticks run at once after it end after their next
   // deadline while they are behind: floor(22 / 4) = 5 overruns (k ends 22 ms after its start, past
   // the deadlines at 4, 8, 12, 16 and 20 ms of ticks k+1..k+5; tick k+5 then ends before 24 ms).
@@ -67,16 +80,8 @@ TEST(TickOverruns, AStalledTickOfAPacedFlightIsCountedInTheLog) {
 
 // With --fast there are no deadlines: nothing is counted, however slow a tick.
 TEST(TickOverruns, AFastFlightHasNoDeadlines) {
-  SetpointTrajectoryOptions to;
-  to.rest_s = 0.2;
-  to.origin_m = Eigen::Vector3d(0, 0, 1);
-  TrajectorySetpoints sp{SetpointTrajectory(TrajectoryKind::Hold, to)};
-  SimFlightOptions o;
-  o.airframe = test::geometry("momav");
-  o.hardware = test::repo_dir() + "/configs/hardware/momav.yaml";
-  o.fast = true;
-  o.max_duration_s = 0.5;
-  SimFlight f(o, sp);
+  HoldFlight h(true, 0.5);
+  SimFlight& f = *h.f;
   Staller stall(0.1, 0.02);
   f.loop().set_tick_observer(&stall);
   f.run();
