@@ -72,10 +72,12 @@ TEST(FlightLogWriter, RowsReachTheFileWithinHalfASecondAndEventsAtOnce) {
   const auto t0 = clock::now();
   double worst_lag_s = 0, event_latency_s = -1;
   const int n = 375;  // 1.5 s at 250 Hz
+  std::vector<clock::time_point> appended(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     std::this_thread::sleep_until(t0 + std::chrono::microseconds(4000 * k));
     if (k == 200) log.event(k * 0.004, "FAULT test: something happened");
     log.append(row_at(k));
+    appended[std::size_t(k)] = clock::now();
     if (k == 200) {
       // The event and the row of its tick are written at once, not at the next periodic flush.
       const auto e0 = clock::now();
@@ -89,15 +91,17 @@ TEST(FlightLogWriter, RowsReachTheFileWithinHalfASecondAndEventsAtOnce) {
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
       }
     }
-    // Every 25 ticks (0.1 s): the file must hold every row appended more than 0.5 s ago.
+    // Every 25 ticks (0.1 s): the file must hold every row appended more than 0.5 s ago (by the wall
+    // clock, should this thread itself fall behind).
     if (k % 25 == 0 && k > 0) {
+      const auto now = clock::now();
       const std::vector<double> t = row_times(slurp(path));
-      const int must = k - 125;  // rows appended before now - 0.5 s
-      if (must > 0) {
-        ASSERT_GE(int(t.size()), must) << "at row " << k;
-      }
-      const double lag = (k - int(t.size())) * 0.004;
-      worst_lag_s = std::max(worst_lag_s, lag);
+      int must = 0;
+      while (must <= k && appended[std::size_t(must)] <= now - std::chrono::milliseconds(500)) ++must;
+      ASSERT_GE(int(t.size()), must) << "at row " << k;
+      // How far behind the loop the file is: the age of the oldest row not yet in it.
+      if (int(t.size()) <= k)
+        worst_lag_s = std::max(worst_lag_s, std::chrono::duration<double>(now - appended[t.size()]).count());
     }
   }
   EXPECT_LE(worst_lag_s, 0.5);
