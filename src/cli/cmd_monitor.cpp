@@ -24,6 +24,7 @@ namespace {
 struct Args {
   int listen = 9870, http = 8080;
   std::string bind = "0.0.0.0", airframe = "momav", replay, session;
+  CLI::Option* session_option = nullptr;
   double speed = 1.0;
 };
 
@@ -33,7 +34,7 @@ void run(const Args& a) {
   const Airframe af = load_airframe(io::resolve_data_file(a.airframe, "geometries", ".yaml"));
   const bool replay = !a.replay.empty();
   std::uint64_t follow = 0;
-  if (!a.session.empty() && !parse_session_id(a.session, follow))
+  if (a.session_option->count() > 0 && !parse_session_id(a.session, follow))
     throw InputError("", "--session", "expected a session id of 1-16 hex digits (not 0), as `momav fly --telemetry` "
                      "prints it, got '" + a.session + "'");
   if (replay && follow) throw InputError("", "--session", "a live stream's option (not with --replay)");
@@ -90,7 +91,7 @@ void setup(CLI::App& parent) {
   c->add_option("--bind", a->bind, "local address the UDP port is bound to")->capture_default_str();
   c->add_option("--http", a->http, "port of the page on 127.0.0.1 (0: any free port)")->capture_default_str();
   c->add_option("--airframe", a->airframe, "airframe file drawn in the 3D view")->capture_default_str();
-  c->add_option("--session", a->session,
+  a->session_option = c->add_option("--session", a->session,
                 "follow this flight's session id (hex, printed by momav fly --telemetry); default: the first heard");
   c->add_option("--replay", a->replay, "play a flight log CSV (momav fly --log) instead of listening");
   c->add_option("--speed", a->speed, "replay speed (1 = real time)")->capture_default_str();

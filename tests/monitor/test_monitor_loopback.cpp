@@ -197,3 +197,12 @@ TEST(MonitorLoopback, ASecondFlightIsCountedApartNeverMixedIn) {
   EXPECT_NE(test::read_text(mon.err).find("followed session " + session_a), std::string::npos) << test::read_text(mon.err);
   fs::remove_all(dir);
 }
+
+TEST(MonitorLoopback, BadSessionIdsAreExitTwoWithOneLine) {
+  for (const char* id : {"xyz", "0", "12345678901234567", "''"}) {
+    const auto r = test::run_momav(std::string("monitor --listen 0 --http 0 --session ") + id);
+    EXPECT_EQ(r.status, 2) << id << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("--session"), std::string::npos) << r.err;
+  }
+}
