@@ -503,7 +503,7 @@ void setup(CLI::App& parent) {
               "flight loop at SCHED_FIFO priority PRIO (--realtime=PRIO, default " +
                   std::to_string(kDefaultRealtimePriority) +
                   "), memory locked; needs root, CAP_SYS_NICE or an rtprio limit");
-  c->add_option("--cpu", a->cpu, "with --realtime: pin the flight loop to this CPU");
+  c->add_option("--cpu", a->cpu, "pin the flight loop's thread to this CPU (with or without --realtime; not with --fast)");
   c->add_flag("--fast", a->fast, "simulation: run faster than real time (same fixed step)");
   c->add_option("--duration", a->duration, "stop after this many seconds (0: the trajectory's length)");
   c->add_option("--log", a->log, "CSV flight log")->capture_default_str();
