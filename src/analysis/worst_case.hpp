@@ -15,7 +15,7 @@
 #include "core/airframe.hpp"
 #include "core/hover_problem.hpp"
 
-namespace momav {
+namespace momav::analysis {
 
 enum class WorstMetric { X1, X2 };
 // The names on the command line, in Python and in reports: "X1" | "X2".
@@ -25,9 +25,9 @@ WorstMetric parse_worst_metric(const std::string& name, const std::string& optio
 
 struct WorstCaseOptions {
   WorstMetric metric = WorstMetric::X2;
-  HoverObjective objective = HoverObjective::LeastSquares;
-  HoverSolver solver = HoverSolver::Auto;
-  MinMaxFastMethod minmax_method = MinMaxFastMethod::Socp;  // with the min-max objective
+  core::HoverObjective objective = core::HoverObjective::LeastSquares;
+  core::HoverSolver solver = core::HoverSolver::Auto;
+  core::MinMaxFastMethod minmax_method = core::MinMaxFastMethod::Socp;  // with the min-max objective
   std::string seed_grid = "paper";
   int direct_evaluations = 4000;
   int polish_starts = 8;
@@ -45,9 +45,9 @@ struct WorstCaseResult {
 
 // Value of the metric at one gravity direction (up = -gravity, body frame);
 // NaN when the allocation fails.
-double metric_at(const HoverProblem& problem, WorstMetric metric, const Eigen::Vector3d& up_body,
-                 HoverSolver solver = HoverSolver::Auto);
+double metric_at(const core::HoverProblem& problem, WorstMetric metric, const Eigen::Vector3d& up_body,
+                 core::HoverSolver solver = core::HoverSolver::Auto);
 
-WorstCaseResult find_worst_case(const Airframe& af, const WorstCaseOptions& opt);
+WorstCaseResult find_worst_case(const core::Airframe& af, const WorstCaseOptions& opt);
 
-}  // namespace momav
+}  // namespace momav::analysis

@@ -4,7 +4,8 @@
 #include "core/hover_option_names.hpp"
 #include "io/errors.hpp"
 
-namespace momav {
+namespace momav::analysis {
+using namespace momav::core;
 
 const char* to_string(WorstCaseMethod m) { return m == WorstCaseMethod::Search ? "search" : "fast"; }
 
@@ -49,4 +50,4 @@ nlohmann::json worst_case_json(const Airframe& af, const WorstCaseOptions& opt, 
           {"failures", r.failures}};
 }
 
-}  // namespace momav
+}  // namespace momav::analysis

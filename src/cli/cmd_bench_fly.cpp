@@ -15,6 +15,9 @@
 #include "io/errors.hpp"
 
 namespace momav::cli {
+using namespace momav::core;
+using namespace momav::flight;
+using namespace momav::simulation;
 namespace {
 
 struct Args {

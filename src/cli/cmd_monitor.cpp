@@ -19,6 +19,8 @@
 #include "monitor/telemetry_receiver.hpp"
 
 namespace momav::cli {
+using namespace momav::flight;
+using namespace momav::core;
 namespace {
 
 struct Args {

@@ -18,6 +18,7 @@
 #include "sizing/sizing_report.hpp"
 
 namespace momav::cli {
+using namespace momav::core;
 namespace {
 
 struct Args {

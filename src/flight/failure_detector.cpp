@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-namespace momav {
+namespace momav::flight {
+using namespace momav::core;
 
 bool FailureDetector::update(double now, const hw::ArmArray& u_cmd, const hw::ArmArray& sp,
                              const hw::HardwareState& tm) {
@@ -58,4 +59,4 @@ bool FailureDetector::update(double now, const hw::ArmArray& u_cmd, const hw::Ar
   return found;
 }
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -12,6 +12,7 @@
 #include "io/text_file.hpp"
 
 namespace momav::monitor {
+using namespace momav::flight;
 
 namespace {
 

@@ -6,6 +6,7 @@
 #include "monitor/telemetry_json.hpp"
 
 namespace momav::monitor {
+using namespace momav::flight;
 
 void MonitorState::on_datagram(const std::uint8_t* data, std::size_t n, double now_s) {
   const TelemetryDecoded d = decode_telemetry(data, n);

@@ -63,7 +63,7 @@ class MonitorState {
   // Live: one datagram as received (decoded here; rejects are counted and ignored).
   void on_datagram(const std::uint8_t* data, std::size_t n, double now_s);
   // A decoded frame (live or replay).
-  void push(const TelemetryFrame& f, double now_s);
+  void push(const flight::TelemetryFrame& f, double now_s);
   // Forget history and events (a new flight, a replay seek); the page redraws.
   void reset();
   // Replay transport, shown in /state.json as "replay".
@@ -73,13 +73,13 @@ class MonitorState {
   // /frames.json: the state plus the history frames with index > after.
   nlohmann::json frames_json(long after, double now_s) const;
   MonitorCounters counters() const;
-  std::optional<TelemetryFrame> latest() const;
+  std::optional<flight::TelemetryFrame> latest() const;
   // The followed session (nullopt before the first datagram when none was given; 0 = a sender before version 3).
   std::optional<std::uint64_t> session() const;
   std::vector<OtherSession> other_sessions() const;
 
  private:
-  void push_locked(const TelemetryFrame& f, double now_s);
+  void push_locked(const flight::TelemetryFrame& f, double now_s);
   nlohmann::json state_locked(double now_s) const;
 
   mutable std::mutex m_;
@@ -89,12 +89,12 @@ class MonitorState {
   std::vector<OtherSession> others_;
   MonitorCounters c_;
   bool have_ = false;
-  TelemetryFrame latest_;
+  flight::TelemetryFrame latest_;
   double latest_arrival_s_ = 0;
   long epoch_ = 0, next_index_ = 0;
   struct Stored {
     long index;
-    TelemetryFrame frame;
+    flight::TelemetryFrame frame;
   };
   std::deque<Stored> history_;
   struct Event {

@@ -17,6 +17,7 @@
 #include "render/figure_canvas.hpp"
 
 namespace momav::render {
+using namespace momav::core;
 namespace {
 
 std::mutex g_gl_mutex;  // one OSMesa context at a time

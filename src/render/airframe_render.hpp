@@ -47,13 +47,13 @@ struct SceneLayout {
 
 // Arm poses for the options (allocation or given angles). Throws InputError
 // when --arm-angles has the wrong count.
-SceneLayout layout_scene(const Airframe& af, const RenderOptions& opt);
+SceneLayout layout_scene(const core::Airframe& af, const RenderOptions& opt);
 // Rotating arms' hover angles a_i (rad) and |f_i| at body orientation (roll, pitch):
 // least-norm hover allocation, angle atan2 of the coordinates along x_i cross z_i and z_i.
-void hover_arm_angles(const Airframe& af, double roll_rad, double pitch_rad, std::vector<double>& angles,
+void hover_arm_angles(const core::Airframe& af, double roll_rad, double pitch_rad, std::vector<double>& angles,
                       std::vector<double>& thrust);
 
-RgbaImage render_airframe(const Airframe& af, const RenderOptions& opt);
+RgbaImage render_airframe(const core::Airframe& af, const RenderOptions& opt);
 
 // Draws the key into the bottom-left corner of a render: the spin colors the
 // airframe uses (s = +1, s = -1, not given), the thrust arrow, and the body
@@ -61,7 +61,7 @@ RgbaImage render_airframe(const Airframe& af, const RenderOptions& opt);
 struct KeyBox {
   int x = 0, y = 0, w = 0, h = 0;
 };
-KeyBox draw_render_key(RgbaImage& img, const Airframe& af, bool body_axes);
+KeyBox draw_render_key(RgbaImage& img, const core::Airframe& af, bool body_axes);
 
 // Colors of the propeller discs by spin sign s_i.
 inline constexpr Rgb kSpinPositiveColor{0.95, 0.55, 0.10};  // s = +1: orange

@@ -35,12 +35,12 @@ struct FaultFigureLayout {
   int summary_y(int k, int j) const { return heading_y(k) + 19 + 13 * j; }
 };
 FaultFigureLayout fault_figure_layout(int cases);
-inline FaultFigureLayout fault_figure_layout(const FaultReport& r) { return fault_figure_layout(int(r.cases.size())); }
+inline FaultFigureLayout fault_figure_layout(const analysis::FaultReport& r) { return fault_figure_layout(int(r.cases.size())); }
 // The summary lines above a case's feasibility map ("100% feasible", "force margin 2.1 N", ...).
-std::vector<std::string> fault_case_summary(const FaultReport& r, const FaultCase& c);
+std::vector<std::string> fault_case_summary(const analysis::FaultReport& r, const analysis::FaultCase& c);
 // Title: "<airframe>: hover with failed actuators (<limits>, <mass>)".
-std::string fault_figure_title(const FaultReport& r);
+std::string fault_figure_title(const analysis::FaultReport& r);
 // Writes the figure atomically to `path`.
-void write_fault_figure(const FaultReport& r, const std::string& path, FigureFormat format);
+void write_fault_figure(const analysis::FaultReport& r, const std::string& path, FigureFormat format);
 
 }  // namespace momav::render

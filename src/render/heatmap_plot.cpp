@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 namespace momav::render {
+using namespace momav::analysis;
 namespace {
 
 // Degrees, as the command line and the CSV columns (roll_deg, pitch_deg) give them.

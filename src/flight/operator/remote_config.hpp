@@ -11,7 +11,7 @@
 #include "hardware/radio_stream.hpp"
 #include "hardware/serial_port.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 enum class LinkLossReaction { Land, Cut };
 const char* to_string(LinkLossReaction r);
@@ -71,4 +71,4 @@ void apply_radio_protocol(RemoteConfig& c, hw::RadioProtocol p);
 // "land" / "cut"; InputError(file, field) otherwise.
 LinkLossReaction parse_link_loss_reaction(const std::string& s, const std::string& file, const std::string& field);
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -19,7 +19,7 @@
 
 #include "flight/operator/remote_radio.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 class ReplayRadio final : public RadioSource {
  public:
@@ -43,4 +43,4 @@ class ReplayRadio final : public RadioSource {
   std::size_t fed_ = 0;
 };
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <string>
 
-namespace momav {
+namespace momav::flight {
 
 // Radio link of the operator's remote, as the flight software sees it.
 // NotUsed: no remote in this setup (the simulator, the stdin arm command).
@@ -111,4 +111,4 @@ struct TelemetryDecoded {
 };
 TelemetryDecoded decode_telemetry(const std::uint8_t* data, std::size_t n);
 
-}  // namespace momav
+}  // namespace momav::flight
