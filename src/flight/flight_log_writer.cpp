@@ -17,7 +17,7 @@
 #include "flight/telemetry/telemetry_codec.hpp"
 #include "io/errors.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 std::string flight_log_events_path(const std::string& csv_path) {
   std::filesystem::path p(csv_path);
@@ -203,4 +203,4 @@ std::string FlightLogWriter::close() {
   return error_ ? std::strerror(error_) : "";
 }
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -31,7 +31,7 @@
 #include <thread>
 #include <vector>
 
-namespace momav {
+namespace momav::flight {
 
 class FlightLog;
 struct FlightLogRow;
@@ -85,4 +85,4 @@ class FlightLogWriter {
   std::thread thread_;
 };
 
-}  // namespace momav
+}  // namespace momav::flight

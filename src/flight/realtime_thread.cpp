@@ -11,7 +11,7 @@
 
 #include "io/errors.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 std::string realtime_error_message(RealtimeStep step, int err, const RealtimeOptions& o) {
   const char* why = std::strerror(err);
@@ -68,4 +68,4 @@ std::string current_scheduling() {
   }
 }
 
-}  // namespace momav
+}  // namespace momav::flight

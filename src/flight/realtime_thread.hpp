@@ -15,7 +15,7 @@
 // option, the error and what to do.
 #include <string>
 
-namespace momav {
+namespace momav::flight {
 
 struct RealtimeOptions {
   int priority = 0;  // SCHED_FIFO priority 1..99; 0: leave the scheduling as it is
@@ -34,4 +34,4 @@ void enter_realtime(const RealtimeOptions& o);
 // The calling thread's policy and priority now, e.g. "SCHED_FIFO 50" or "SCHED_OTHER".
 std::string current_scheduling();
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -6,7 +6,7 @@
 // that moment (the missed ticks are not run back to back).
 #include <chrono>
 
-namespace momav {
+namespace momav::flight {
 
 class TickPacer {
  public:
@@ -32,4 +32,4 @@ class TickPacer {
   clock::time_point next_;
 };
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -21,6 +21,7 @@
 #include "test_support.hpp"
 
 using namespace momav;
+using namespace momav::flight;
 
 namespace {
 

@@ -6,6 +6,7 @@
 #include "flight/tick_pacer.hpp"
 
 using namespace momav;
+using namespace momav::flight;
 using clk = TickPacer::clock;
 using std::chrono::microseconds;
 

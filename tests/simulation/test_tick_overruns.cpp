@@ -12,6 +12,8 @@
 #include "test_support.hpp"
 
 using namespace momav;
+using namespace momav::flight;
+using namespace momav::simulation;
 
 namespace {
 
