@@ -10,6 +10,7 @@ bool FailureDetector::update(double now, const hw::ArmArray& u_cmd, const hw::Ar
   if (!init_) {
     motor_since_.fill(-1);
     arm_since_.fill(-1);
+    above_since_.fill(-1);
     init_ = true;
   }
   bool found = false;
@@ -18,7 +19,10 @@ bool FailureDetector::update(double now, const hw::ArmArray& u_cmd, const hw::Ar
     const std::size_t k = std::size_t(i);
     // Motor: the smaller of this and the previous tick's command (telemetry lags).
     const double u = have_prev_ ? std::min(u_cmd[k], prev_throttle_[k]) : u_cmd[k];
-    const bool motor_bad = check && !failures_.motor_failed(i) && u >= c_.motor_min_throttle &&
+    if (u < c_.motor_min_throttle) above_since_[k] = -1;
+    else if (above_since_[k] < 0) above_since_[k] = now;
+    const bool spun_up = above_since_[k] >= 0 && now - above_since_[k] >= c_.motor_spinup_s - 1e-9;
+    const bool motor_bad = check && !failures_.motor_failed(i) && spun_up &&
                            tm.motor.rpm[k] < c_.motor_min_rpm_per_throttle * u &&
                            tm.motor.current_A[k] < c_.motor_min_current_per_throttle_A * u;
     if (!motor_bad) {

@@ -3,7 +3,9 @@
 //  * a motor has failed when, while commanded at least motor_min_throttle,
 //    both its rpm and its ESC current stay below their per-throttle floors
 //    for motor_hold_s (a stopped motor reports ~0 rpm and ~0 A; a healthy one
-//    both grow with the throttle);
+//    both grow with the throttle); a motor is checked only once its command
+//    has stayed at or above motor_min_throttle for motor_spinup_s (coming up
+//    from idle it spins up with a lag, and its telemetry lags too);
 //  * an arm has jammed when its measured angle stays more than
 //    arm_max_error_rad from its set-point while it turns slower than
 //    arm_stalled_speed_rad_s, for arm_hold_s; its jam angle is the measured
@@ -55,6 +57,7 @@ class FailureDetector {
   hw::ArmArray prev_throttle_{}, prev_setpoint_{}, prev_angle_{};
   double prev_t_ = 0;
   std::array<double, hw::kMaxArmSlots> motor_since_{}, arm_since_{};  // onset of the symptom, < 0 none
+  std::array<double, hw::kMaxArmSlots> above_since_{};  // command >= motor_min_throttle since, < 0 not
   std::array<DetectedFailure, kMaxDetected> detected_{};
   int count_ = 0;
   bool init_ = false;

@@ -116,6 +116,7 @@ HardwareConfig parse_unchecked(const std::string& text, const std::string& file)
         {"motor_min_rpm_per_throttle", &d.motor_min_rpm_per_throttle},
         {"motor_min_current_per_throttle_A", &d.motor_min_current_per_throttle_A},
         {"motor_hold_s", &d.motor_hold_s},
+        {"motor_spinup_s", &d.motor_spinup_s},
         {"arm_max_error_rad", &d.arm_max_error_rad},
         {"arm_stalled_speed_rad_s", &d.arm_stalled_speed_rad_s},
         {"arm_hold_s", &d.arm_hold_s},

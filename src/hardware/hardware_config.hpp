@@ -28,11 +28,17 @@ struct FailureDetectionConfig {
   // A motor has failed when, while commanded at least motor_min_throttle,
   // both its rpm and its current stay below their per-throttle floors
   // (rpm < motor_min_rpm_per_throttle x u, current <
-  // motor_min_current_per_throttle_A x u) for motor_hold_s.
+  // motor_min_current_per_throttle_A x u) for motor_hold_s. A motor that
+  // has just come up from below motor_min_throttle is not checked for
+  // motor_spinup_s: from idle (below its dead band) it needs about three
+  // spin-up time constants (~20 ms each) before its rpm reaches the floor,
+  // and the ESC telemetry the motor board relays is up to ~8 ms old
+  // (docs/sitl.md: without this a healthy motor leaving idle was declared out).
   double motor_min_throttle = 0.10;
   double motor_min_rpm_per_throttle = 8000;
   double motor_min_current_per_throttle_A = 8.0;
   double motor_hold_s = 0.02;
+  double motor_spinup_s = 0.06;
   // An arm has jammed when its measured angle stays more than
   // arm_max_error_rad from its set-point while it moves slower than
   // arm_stalled_speed_rad_s, for arm_hold_s (a healthy arm that far from its

@@ -2,6 +2,10 @@
 // synthetic telemetry with known failure times.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 #include "flight/failure_detector.hpp"
 #include "hardware/hardware_config.hpp"
 #include "io/errors.hpp"
@@ -67,6 +71,63 @@ TEST(FailureDetector, RpmAloneOrLowThrottleOrGraceIsNotAFailure) {
   f.tm.motor.current_A[0] = 0;
   for (; t < 2.0; t += 0.004) EXPECT_FALSE(d.update(t, f.u, f.sp, f.tm));
   EXPECT_FALSE(d.failures().any());
+}
+
+// A healthy motor leaving idle: commanded 0.05, then ramped up. Independent
+// motor: first-order spin-up (tau 20 ms) of the effective throttle; no thrust
+// below 0.098 (where the fitted T-Motor curve, extrapolated below its lowest
+// stand step at 0.2 and scaled to 25 V, reaches zero), 16.8 N per unit
+// throttle above it; rpm 17000 sqrt(T / 15.2 N), current 0.3 A/N; its
+// telemetry 8 ms old (the motor board relays each ESC's KISS reply every 6 ms).
+namespace {
+struct IdleMotor {
+  double u_eff = 0.05;
+  double thrust_N() const { return u_eff > 0.098 ? 16.8 * (u_eff - 0.098) : 0.0; }
+  double rpm() const { return 17000 * std::sqrt(thrust_N() / 15.2); }
+  double current_A() const { return 0.3 * thrust_N(); }
+};
+// Ramps the command from 0.05 at `rate` /s up to `u_high` from 1 s (the motor failed from `fail_s`);
+// the detection time or -1.
+double leave_idle(const hw::FailureDetectionConfig& c, double u_high, double rate, double fail_s) {
+  FailureDetector d(c);
+  d.on_armed(0.0);
+  Feed f;
+  f.u[2] = 0.05;
+  IdleMotor m;
+  const double dt = 0.004, tau = 0.02, lag = 0.008;
+  std::vector<std::pair<double, double>> rpm_cur;  // the motor's telemetry, one entry per tick
+  for (double t = 0; t < 1.5; t += dt) {
+    if (t >= 1.0) f.u[2] = std::min(u_high, 0.05 + rate * (t - 1.0));
+    const double target = t >= fail_s ? 0.0 : f.u[2];
+    m.u_eff += (target - m.u_eff) * (1 - std::exp(-dt / tau));
+    rpm_cur.push_back({m.rpm(), m.current_A()});
+    const std::size_t back = std::size_t(std::lround(lag / dt));
+    const auto& tm = rpm_cur[rpm_cur.size() > back ? rpm_cur.size() - 1 - back : 0];
+    f.tm.motor.rpm[2] = float(tm.first);
+    f.tm.motor.current_A[2] = float(tm.second);
+    if (d.update(t, f.u, f.sp, f.tm)) return t;
+  }
+  return -1;
+}
+}  // namespace
+
+TEST(FailureDetector, HealthyMotorLeavingIdleIsNotAFailureButAFailedOneStillIs) {
+  hw::FailureDetectionConfig c;
+  // At 1.1 /s (the SITL flight's ramp) u_eff lags u by tau x 1.1 = 0.022: when
+  // u passes 0.10 the motor is still in its dead band; its rpm passes the
+  // floor (8000 u) ~20 ms later and is seen 8 ms later still: beyond the 20 ms hold.
+  for (const auto& [u_high, rate] : {std::pair{0.11, 1.1}, {0.12, 0.5}, {0.11, 3.0}, {0.3, 100.0}})
+    EXPECT_LT(leave_idle(c, u_high, rate, 1e9), 0) << u_high << " " << rate;
+  // Without the spin-up allowance the same healthy motor is declared out.
+  hw::FailureDetectionConfig no_spinup = c;
+  no_spinup.motor_spinup_s = 0;
+  EXPECT_GT(leave_idle(no_spinup, 0.11, 1.1, 1e9), 0);
+  EXPECT_GT(leave_idle(no_spinup, 0.11, 100.0, 1e9), 0);
+  // A motor that fails while idling is still found once it should have spun
+  // up: spin-up allowance plus hold after the command passed 0.10 (at 1 s + 0.05 / 1.1).
+  const double found = leave_idle(c, 0.3, 1.1, 0.5), crossed = 1.0 + 0.05 / 1.1;
+  EXPECT_GE(found - crossed, c.motor_spinup_s + c.motor_hold_s - 1e-9);
+  EXPECT_LE(found - crossed, c.motor_spinup_s + c.motor_hold_s + 2 * 0.004 + 1e-9);
 }
 
 TEST(FailureDetector, ArmThatStopsFollowingItsSetpointIsJammedAtItsMeasuredAngle) {
