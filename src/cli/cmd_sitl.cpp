@@ -7,11 +7,14 @@
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -33,6 +36,7 @@ struct Args {
   std::string firmware, mocap, arm_motor;
   std::vector<std::string> absent, stalls;
   double duration = 0;
+  int nice = -10;  // both processes' nice value (0: the caller's)
   bool json = false;
   std::vector<std::string> fly;  // everything else: passed to momav fly
 };
@@ -50,9 +54,15 @@ int free_udp_port() {
   return port;
 }
 
-pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env, const std::string& out_path) {
+// Starts argv with its stdout to out_path; with nice != 0 at that nice value
+// (threads created later inherit it); a refusal is said on stderr, the run goes on.
+pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env, const std::string& out_path,
+            int nice) {
   const pid_t pid = ::fork();
   if (pid == 0) {
+    if (nice != 0 && ::setpriority(PRIO_PROCESS, 0, nice) != 0)
+      std::fprintf(stderr, "momav sitl: could not set nice %d for %s (%s): it runs at the caller's priority\n", nice,
+                   argv.size() > 1 ? argv[1].c_str() : "?", std::strerror(errno));
     for (const std::string& e : env) ::putenv(const_cast<char*>(e.c_str()));
     const int fd = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) ::dup2(fd, STDOUT_FILENO);
@@ -85,6 +95,7 @@ nlohmann::json read_json(const std::string& path) {
 
 void run(const Args& a) {
   namespace fs = std::filesystem;
+  if (a.nice < -20 || a.nice > 19) throw InputError("", "--nice", "must be -20..19");
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const std::string preload = (fs::path(self).parent_path() / "libmomav_i2c_world.so").string();
   if (!fs::exists(preload)) throw InputError(preload, "", "the preload library is missing (build target momav_i2c_world)");
@@ -109,7 +120,7 @@ void run(const Args& a) {
   if (!a.arm_motor.empty()) w.insert(w.end(), {"--arm-motor", a.arm_motor});
   for (const std::string& s : a.absent) w.insert(w.end(), {"--absent", s});
   for (const std::string& s : a.stalls) w.insert(w.end(), {"--stall", s});
-  const pid_t world = spawn(w, {}, (dir / "world.json").string());
+  const pid_t world = spawn(w, {}, (dir / "world.json").string(), a.nice);
   // The world is ready when it has written its ready file.
   std::string pty;
   const auto t0 = std::chrono::steady_clock::now();
@@ -136,14 +147,25 @@ void run(const Args& a) {
   if (!pty.empty()) f.insert(f.end(), {"--remote", pty});
   if (duration > 0) f.insert(f.end(), {"--duration", fmt::format("{}", duration)});
   f.insert(f.end(), a.fly.begin(), a.fly.end());
-  const pid_t fly = spawn(f, {"LD_PRELOAD=" + preload, "MOMAV_I2C_WORLD=" + sock}, (dir / "fly.json").string());
+  const pid_t fly = spawn(f, {"LD_PRELOAD=" + preload, "MOMAV_I2C_WORLD=" + sock}, (dir / "fly.json").string(), a.nice);
+  // The flight's nice value once its child has set it (or given up).
+  nlohmann::json nice_now = nullptr;
+  for (int k = 0; k < 100; ++k) {
+    errno = 0;
+    const int n = ::getpriority(PRIO_PROCESS, fly);
+    if (errno != 0) break;
+    nice_now = n;
+    if (n == a.nice || a.nice == 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
   const int fly_exit = wait_exit(fly);
   ::kill(world, SIGTERM);
   const int world_exit = wait_exit(world);
   const nlohmann::json fj = read_json((dir / "fly.json").string()), wj = read_json((dir / "world.json").string());
   fs::remove_all(dir);
   nlohmann::json j = {{"fly_exit", fly_exit}, {"world_exit", world_exit}, {"flight", fj}, {"world", wj},
-                      {"world_log", a.world_log}, {"flight_log", a.log}};
+                      {"world_log", a.world_log}, {"flight_log", a.log}, {"nice_requested", a.nice},
+                      {"nice", nice_now}};
   const bool ok = fly_exit == 0 && world_exit == 0;
   j["success"] = ok;
   if (a.json) {
@@ -189,6 +211,10 @@ void setup(CLI::App& parent) {
   c->add_option("--arm-motor", a->arm_motor, "world: DC gear motor file of the arm servos");
   c->add_option("--absent", a->absent, "world: leave this board off the bus (repeatable)");
   c->add_option("--stall", a->stalls, "world: stall a board's loop, ADDR@T_S:MS (repeatable)");
+  c->add_option("--nice", a->nice,
+                 "nice value of world and flight (default -10: ahead of other work on this machine, as the drone's "
+                 "flight computer runs the flight alone; 0: the caller's; raising needs the privilege)")
+      ->capture_default_str();
   c->add_flag("--json", a->json, "print the summary as JSON on stdout");
   c->callback([a, c] {
     a->fly = c->remaining();

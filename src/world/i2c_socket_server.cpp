@@ -5,8 +5,11 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
+#include <cmath>
 #include <vector>
 
 #include "io/errors.hpp"
@@ -39,6 +42,21 @@ I2cSocketServer::~I2cSocketServer() {
   ::unlink(path_.c_str());
 }
 
+void I2cSocketServer::yield_to_transfers(double max_s) const {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(max_s));
+  while (waiting_.load() > 0 && std::chrono::steady_clock::now() < end) std::this_thread::yield();
+}
+
+double I2cSocketServer::lock_wait_quantile_s(double q) const {
+  if (waits_ == 0) return 0;
+  const long want = std::max(1L, long(std::ceil(q * double(waits_))));
+  long seen = 0;
+  for (int k = 0; k < kWaitBins; ++k)
+    if ((seen += wait_hist_[std::size_t(k)]) >= want) return 1e-5 * (k + 1);
+  return 1e-5 * kWaitBins;
+}
+
 void I2cSocketServer::serve() {
   std::vector<pollfd> fds{{listen_fd_, POLLIN, 0}};
   std::uint8_t req[kI2cRequestHeader + kI2cMaxTransfer], rep[kI2cReplyHeader + kI2cMaxTransfer];
@@ -67,7 +85,14 @@ void I2cSocketServer::serve() {
       std::int32_t result = -EINVAL;
       int out = 0;
       if (len <= kI2cMaxTransfer) {
+        const auto w0 = std::chrono::steady_clock::now();
+        ++waiting_;
         std::lock_guard<std::mutex> lock(mutex_);
+        --waiting_;
+        const double wait = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+        ++wait_hist_[std::size_t(std::clamp(int(wait * 1e5), 0, kWaitBins - 1))];
+        ++waits_;
+        max_wait_s_ = std::max(max_wait_s_, wait);
         if (op == kI2cWrite && n >= kI2cRequestHeader + len) {
           result = bus_.write(addr, req + kI2cRequestHeader, len);
           if (result == len) last_write_s_[addr & 0x7F] = now_();

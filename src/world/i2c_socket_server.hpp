@@ -3,7 +3,10 @@
 // thread accepts clients (a flight process through libmomav_i2c_world.so;
 // a restarted one reconnects) and answers each transfer at once from the
 // bus, under the caller's mutex (the simulation thread holds it while it
-// steps). Keeps per-address counts and the time of the last write to each.
+// steps; it calls yield_to_transfers() before taking it again, so a
+// transfer waits for at most the step in progress, also when the simulation
+// runs behind and steps back to back). Keeps per-address counts, the time
+// of the last write to each, and how long transfers waited for the mutex.
 #include <array>
 #include <atomic>
 #include <functional>
@@ -30,6 +33,13 @@ class I2cSocketServer {
   // Under the mutex: when the last successful write of `bytes` bytes to addr
   // happened (simulation time; < 0: never).
   double last_write_s(int addr) const { return last_write_s_[std::size_t(addr & 0x7F)]; }
+  // The simulation thread, before it takes the mutex: lets a transfer that is
+  // waiting for it go first (yields for at most max_s).
+  void yield_to_transfers(double max_s = 0.002) const;
+  // Under the mutex: the wait of the transfers so far for the mutex, s
+  // (quantile q in [0, 1], resolution 10 us, capped at 0.1 s).
+  double lock_wait_quantile_s(double q) const;
+  double max_lock_wait_s() const { return max_wait_s_; }
 
  private:
   void serve();
@@ -41,6 +51,11 @@ class I2cSocketServer {
   std::atomic<bool> stop_{false};
   std::atomic<long> transfers_{0}, clients_{0};
   std::array<double, 128> last_write_s_;
+  std::atomic<int> waiting_{0};
+  static constexpr int kWaitBins = 10001;  // 10 us each
+  std::array<long, kWaitBins> wait_hist_{};
+  long waits_ = 0;
+  double max_wait_s_ = 0;
   std::thread thread_;
 };
 

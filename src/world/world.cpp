@@ -132,6 +132,7 @@ nlohmann::json run_world(const WorldOptions& o, void (*ready)(const std::string&
     plant::RigidBodyState st;
     double last_write = -1;
     unsigned long frames_now = 0;
+    server.yield_to_transfers();
     {
       std::lock_guard<std::mutex> lock(mu);
       for (std::size_t k = 0; k < stalls.size(); ++k)
@@ -238,6 +239,12 @@ nlohmann::json run_world(const WorldOptions& o, void (*ready)(const std::string&
   j["max_lateness_ms"] = 1e3 * max_late_s;
   j["late_steps_fraction"] = steps ? late_steps / double(steps) : 0.0;
   j["i2c_transfers"] = server.transfers();
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    j["i2c_lock_wait_us"] = {{"p50", 1e6 * server.lock_wait_quantile_s(0.5)},
+                             {"p99", 1e6 * server.lock_wait_quantile_s(0.99)},
+                             {"max", 1e6 * server.max_lock_wait_s()}};
+  }
   j["i2c_clients"] = server.clients();
   j["natnet_frames_sent"] = sent;
   j["natnet_frames_dropped"] = dropped;
