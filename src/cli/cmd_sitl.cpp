@@ -201,6 +201,7 @@ void setup(CLI::App& parent) {
   CLI::App* c = parent.add_subcommand("sitl", "software in the loop: momav world + the unchanged momav fly --bus "
                                               "(through libmomav_i2c_world.so); other options go to momav fly");
   c->allow_extras();
+  c->fallthrough(false);  // unknown options are the flight's (momav fly), not the parent's
   c->add_option("--airframe", a->airframe, "airframe file (world and flight)")->capture_default_str();
   c->add_option("--remote-script", a->remote_script, "transmitter script for the world's SBUS pseudo-terminal");
   c->add_option("--duration", a->duration, "flight length, s (default: the script's end + 1 s)");
