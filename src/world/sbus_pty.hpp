@@ -5,7 +5,8 @@
 // script's channel values (flight/operator/remote_script.hpp: t_s, ch0..ch15 in
 // [0, 1], link); while the script's link is 0 nothing is written (the
 // receiver's link is lost). One frame every frame_period_s.
-// The world starts the script's clock when the flight connects.
+// The world starts the script's clock when a flight command connects, and
+// starts it again from its first row when another one connects (a restart).
 #include <string>
 
 #include "flight/operator/remote_script.hpp"
@@ -24,6 +25,8 @@ class SbusPty {
   // Writes the frames due by now_s (one every frame period), with the
   // script's values at script_s.
   void advance(double now_s, double script_s);
+  // Back to the script's first row (its clock restarts at 0).
+  void restart() { row_ = 0; }
   long frames() const { return frames_; }
 
  private:

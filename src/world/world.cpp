@@ -128,6 +128,7 @@ nlohmann::json run_world(const WorldOptions& o, void (*ready)(const std::string&
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_s();
   double t = 0, next_log = 0, script_t0 = -1;
+  long clients_seen = 0;
   while (!io::interrupted() && t < wall_limit - 1e-9) {
     plant::RigidBodyState st;
     double last_write = -1;
@@ -199,10 +200,17 @@ nlohmann::json run_world(const WorldOptions& o, void (*ready)(const std::string&
       in_flight.pop_front();
     }
     // The transmitter script's clock starts when the flight command connects
-    // (as an operator starts once the flight software is up); until then its first row.
-    if (script_t0 < 0 && server.clients() > 0) {
+    // (as an operator starts once the flight software is up), and again from
+    // its first row when a restarted flight command connects (the operator
+    // starts over: switch down, then up); until then its first row.
+    if (const long c = server.clients(); c > clients_seen) {
+      clients_seen = c;
       script_t0 = t;
-      if (pty) event(t, "flight connected: remote script started");
+      if (pty) {
+        pty->restart();
+        event(t, c == 1 ? "flight connected: remote script started"
+                        : fmt::format("flight connected ({} connections so far): remote script restarted", c));
+      }
     }
     if (pty) pty->advance(t, script_t0 < 0 ? 0.0 : t - script_t0);
     if (t >= next_log - 1e-9) {

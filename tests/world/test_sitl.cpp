@@ -147,33 +147,43 @@ struct KillRun {
   nlohmann::json world, fly2;
   std::string fly2_err, dir;
 };
-// World + flight; the flight is killed (SIGKILL) kill_s after it started, a
-// second flight starts 1 s later and runs 5 s. The script moves the arm switch
-// down at switch_down_s and up at switch_up_s (the restarted flight needs it down first).
-KillRun run_kill(const std::string& tag, double hover_stick, double kill_s, double switch_down_s, double switch_up_s) {
+// World + flight; the flight is killed (SIGKILL) kill_s of script time after
+// it started (timed from its "armed" line: arming is at 1 s of the script),
+// a second flight starts once the motor board has stopped its ESCs (its
+// failsafe, in the world's messages) and runs 5 s. The script
+// (arm switch up at 1 s, z stick at hover_stick from 2 s) starts again from
+// its first row when the second flight connects (the operator starts over).
+// The waits are on conditions (the world's ready file, the flight's lines)
+// with generous deadlines, so a loaded machine makes the run slower, not wrong.
+KillRun run_kill(const std::string& tag, double hover_stick, double kill_s) {
   namespace fs = std::filesystem;
   KillRun k;
   k.dir = momav::test::temp_dir(tag);
   write_file(k.dir, "kill.csv", script({{0, 0, 0, 0.5, 0}, {1, 0, 1, 0.5, 0}, {2, hover_stick, 1, 0.5, 0},
-                                        {switch_down_s, 0.0, 0, 0.5, 0}, {switch_up_s, 0.0, 1, 0.5, 0},
-                                        {switch_up_s + 5, 0.0, 1, 0.5, 0}}));
+                                        {30, hover_stick, 1, 0.5, 0}}));
   const std::string exe = MOMAV_EXE;
   const std::string pre = (fs::path(exe).parent_path() / "libmomav_i2c_world.so").string();
   const std::string fly = "LD_PRELOAD='" + pre + "' MOMAV_I2C_WORLD=i2c.sock '" + exe +
                           "' fly --bus /dev/i2c-8 --remote $PTY --natnet-group '' --natnet-port 47911 --no-log --json ";
+  // wait_for FILE TEXT SECONDS: until FILE contains TEXT (0) or the deadline passed (1).
   const std::string sh =
-      "set -u; cd '" + k.dir + "'; '" + exe +
-      "' world --i2c i2c.sock --natnet udp://127.0.0.1:47911 --remote-script kill.csv --duration " +
-      std::to_string(switch_up_s + 8) +
+      "set -u; cd '" + k.dir + "'; "
+      "wait_for() { for i in $(seq $(( $3 * 20 ))); do grep -q \"$2\" \"$1\" 2>/dev/null && return 0; sleep 0.05; done; "
+      "echo \"timed out waiting for '$2' in $1\" >&2; return 1; }; '" +
+      exe +
+      "' world --i2c i2c.sock --natnet udp://127.0.0.1:47911 --remote-script kill.csv --duration 80"
       " --log w.csv --ready-file ready.json --json > world.json 2> world.err & W=$!; "
-      "for i in $(seq 100); do [ -f ready.json ] && break; sleep 0.1; done; "
+      "wait_for ready.json remote 30 || { kill $W; exit 9; }; "
       "PTY=$(sed 's/.*\"remote\":\"\\([^\"]*\\)\".*/\\1/' ready.json); " +
-      fly + "--duration 30 > fly1.json 2> fly1.err & F=$!; sleep " + std::to_string(kill_s) +
-      "; kill -9 $F; wait $F; sleep 1; " + fly + "--duration 5 > fly2.json 2> fly2.err; wait $W";
+      fly + "--duration 40 > fly1.json 2> fly1.err & F=$!; " +
+      "wait_for fly1.err ': armed' 30 || { kill -9 $F; kill $W; exit 9; }; sleep " + std::to_string(kill_s - 1.05) +
+      "; kill -9 $F; wait $F; wait_for world.err 'ESC frames stopped' 30 || { kill $W; exit 9; }; sleep 0.5; " + fly +
+      "--duration 5 > fly2.json 2> fly2.err; sleep 0.5; kill -TERM $W; wait $W";
   std::ofstream(k.dir + "/run.sh") << sh;
-  // The script ends with the world's exit status (3 when the drone did not stay intact); 124: timed out.
-  const int rc = std::system(("timeout 60 bash " + k.dir + "/run.sh").c_str());
-  EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) != 124) << rc;
+  // The script ends with the world's exit status (3 when the drone did not stay intact); 9: a wait timed out;
+  // 124: the whole run timed out.
+  const int rc = std::system(("timeout 120 bash " + k.dir + "/run.sh 2> " + k.dir + "/run.err").c_str());
+  EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) != 124 && WEXITSTATUS(rc) != 9) << rc << " " << slurp(k.dir + "/run.err");
   k.world = last_json(slurp(k.dir + "/world.json"));
   k.fly2 = last_json(slurp(k.dir + "/fly2.json"));
   k.fly2_err = slurp(k.dir + "/fly2.err");
@@ -187,7 +197,7 @@ KillRun run_kill(const std::string& tag, double hover_stick, double kill_s, doub
 // arm the fallen drone (it lies where the sticks do not put it).
 TEST(Sitl, FlightKilledMidHoverMotorBoardFailsafeStopsTheMotorsAndTheDroneFalls) {
   MOMAV_REQUIRE_FIRMWARE();
-  const KillRun k = run_kill("sitl_kill", 0.8, 7.5, 9, 11);
+  const KillRun k = run_kill("sitl_kill", 0.8, 7.5);
   const nlohmann::json& w = k.world;
   ASSERT_TRUE(w.is_object()) << slurp(k.dir + "/world.err");
   double gap_ms = -1, t_stop = -1;
@@ -228,7 +238,7 @@ TEST(Sitl, FlightKilledMidHoverMotorBoardFailsafeStopsTheMotorsAndTheDroneFalls)
 // Killed while armed on the ground: the restarted flight command finds the boards and arms again.
 TEST(Sitl, RestartedFlightFindsTheBoardsAndArmsAgain) {
   MOMAV_REQUIRE_FIRMWARE();
-  const KillRun k = run_kill("sitl_restart", 0.0, 3.0, 4.5, 6.5);
+  const KillRun k = run_kill("sitl_restart", 0.0, 3.0);
   ASSERT_TRUE(k.fly2.is_object()) << k.fly2_err;
   EXPECT_NE(k.fly2_err.find("controllers answered"), std::string::npos) << k.fly2_err;
   EXPECT_FALSE(k.fly2["armed_at_s"].is_null()) << k.fly2.dump();
