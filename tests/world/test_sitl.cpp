@@ -3,6 +3,7 @@
 // as separate processes on loopback, each bounded by --duration.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -77,7 +78,7 @@ Csv read_csv(const std::string& path) {
 
 // Arm at 1 s, z stick up at 3 s, the orientation sweep from 6 s, stick down at
 // 56 s, disarm at 62 s (the script docs/flight.md measures with --sim).
-TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultPositionErrorWithin1p5xOfSim) {
+TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultErrorsWithin1p5xOfSim) {
   MOMAV_REQUIRE_FIRMWARE();
   const std::string dir = momav::test::temp_dir("sitl_sweep");
   const std::string s = write_file(dir, "sweep.csv",
@@ -96,19 +97,32 @@ TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultPositionErrorWithin1p5xOfSim)
   EXPECT_TRUE(j["world"]["intact"].get<bool>());
   EXPECT_GT(j["world"]["max_z_m"].get<double>(), 0.6);
   // The same script and motion-capture model in one process (momav fly --sim).
-  const auto sim = run_momav("fly --sim --fast --remote-script " + s + " --json --no-log");
-  ASSERT_EQ(sim.status, 0) << sim.err;
-  const nlohmann::json k = last_json(sim.out);
-  const double pos = f["position_error_mm"]["mean"], pos_sim = k["position_error_mm"]["mean"];
-  const double ori = f["orientation_error_deg"]["mean"], ori_sim = k["orientation_error_deg"]["mean"];
-  std::printf("position error mean: sitl %.1f mm, --sim %.1f mm; orientation: sitl %.2f deg, --sim %.2f deg; "
-              "world CPU share %.1f %%\n",
-              pos, pos_sim, ori, ori_sim, 100 * j["world"]["cpu_share"].get<double>());
-  EXPECT_LE(pos, 1.5 * pos_sim);
-  // The orientation error is NOT within 1.5x of --sim's (about 5 deg against
-  // 0.2 deg, docs/sitl.md "What it found"): not asserted until it is understood;
-  // the sanity bound below only catches a flight that lost its attitude.
-  EXPECT_LE(ori, 15.0);
+  // One seed is one draw of the noise, and the in-process errors vary with it
+  // (orientation mean 0.15..0.35 deg over seeds 1..12, docs/sitl.md): the
+  // reference is the largest over seeds 1..5, as the SITL run is one draw too.
+  double pos_sim = 0, ori_sim = 0;
+  for (int seed = 1; seed <= 5; ++seed) {
+    const auto sim = run_momav("fly --sim --fast --remote-script " + s + " --json --no-log --seed " + std::to_string(seed));
+    ASSERT_EQ(sim.status, 0) << sim.err;
+    const nlohmann::json k = last_json(sim.out);
+    pos_sim = std::max(pos_sim, k["position_error_mm"]["mean"].get<double>());
+    ori_sim = std::max(ori_sim, k["orientation_error_deg"]["mean"].get<double>());
+  }
+  const double pos = f["position_error_mm"]["mean"], ori = f["orientation_error_deg"]["mean"];
+  // How the machine treated the two real-time processes (a stalled flight
+  // process is the machine, not the code: said in the message if it fails).
+  const Csv fl = read_csv(dir + "/f.csv");
+  double max_gap_ms = 0;
+  for (std::size_t r = 1; r < fl.rows.size(); ++r)
+    max_gap_ms = std::max(max_gap_ms, 1e3 * (fl.rows[r][0] - fl.rows[r - 1][0]));
+  std::printf("position error mean: sitl %.1f mm, --sim (largest of 5 seeds) %.1f mm; orientation: sitl %.2f deg, --sim %.2f deg; "
+              "world CPU share %.1f %%, max lateness %.1f ms; longest flight tick interval %.1f ms\n",
+              pos, pos_sim, ori, ori_sim, 100 * j["world"]["cpu_share"].get<double>(),
+              j["world"]["max_lateness_ms"].get<double>(), max_gap_ms);
+  const std::string why = " (longest flight tick interval " + std::to_string(max_gap_ms) +
+                          " ms: above ~50 ms the machine stalled the flight process; docs/sitl.md)";
+  EXPECT_LE(pos, 1.5 * pos_sim) << why;
+  EXPECT_LE(ori, 1.5 * ori_sim) << why;
 }
 
 TEST(Sitl, AbsentBoardRefusesToArmNamingItsAddress) {
