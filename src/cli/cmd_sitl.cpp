@@ -33,7 +33,7 @@ namespace {
 
 struct Args {
   std::string airframe = "momav", remote_script, log = "results/sitl-flight.csv", world_log = "results/sitl-world.csv";
-  std::string firmware, mocap, arm_motor;
+  std::string firmware, mocap, arm_motor, motor;
   std::vector<std::string> absent, stalls;
   double duration = 0;
   int nice = -10;  // both processes' nice value (0: the caller's)
@@ -118,6 +118,7 @@ void run(const Args& a) {
   if (!a.firmware.empty()) w.insert(w.end(), {"--firmware", a.firmware});
   if (!a.mocap.empty()) w.insert(w.end(), {"--mocap", a.mocap});
   if (!a.arm_motor.empty()) w.insert(w.end(), {"--arm-motor", a.arm_motor});
+  if (!a.motor.empty()) w.insert(w.end(), {"--motor", a.motor});
   for (const std::string& s : a.absent) w.insert(w.end(), {"--absent", s});
   for (const std::string& s : a.stalls) w.insert(w.end(), {"--stall", s});
   const pid_t world = spawn(w, {}, (dir / "world.json").string(), a.nice);
@@ -210,6 +211,7 @@ void setup(CLI::App& parent) {
   c->add_option("--firmware", a->firmware, "world: folder of the board objects");
   c->add_option("--mocap", a->mocap, "world: motion-capture file or 'ideal'");
   c->add_option("--arm-motor", a->arm_motor, "world: DC gear motor file of the arm servos");
+  c->add_option("--motor", a->motor, "world: fitted motor file or 'linear' (default: the airframe's motor.model)");
   c->add_option("--absent", a->absent, "world: leave this board off the bus (repeatable)");
   c->add_option("--stall", a->stalls, "world: stall a board's loop, ADDR@T_S:MS (repeatable)");
   c->add_option("--nice", a->nice,

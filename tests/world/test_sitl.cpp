@@ -99,9 +99,9 @@ TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultErrorsWithin1p5xOfSim) {
   // The same script and motion-capture model in one process (momav fly --sim).
   // One seed is one draw of the noise, and the in-process errors vary with it
   // (orientation mean 0.15..0.35 deg over seeds 1..12, docs/sitl.md): the
-  // reference is the largest over seeds 1..5, as the SITL run is one draw too.
+  // reference is the largest over seeds 1..12, as the SITL run is one draw too.
   double pos_sim = 0, ori_sim = 0;
-  for (int seed = 1; seed <= 5; ++seed) {
+  for (int seed = 1; seed <= 12; ++seed) {
     const auto sim = run_momav("fly --sim --fast --remote-script " + s + " --json --no-log --seed " + std::to_string(seed));
     ASSERT_EQ(sim.status, 0) << sim.err;
     const nlohmann::json k = last_json(sim.out);
@@ -115,7 +115,7 @@ TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultErrorsWithin1p5xOfSim) {
   double max_gap_ms = 0;
   for (std::size_t r = 1; r < fl.rows.size(); ++r)
     max_gap_ms = std::max(max_gap_ms, 1e3 * (fl.rows[r][0] - fl.rows[r - 1][0]));
-  std::printf("position error mean: sitl %.1f mm, --sim (largest of 5 seeds) %.1f mm; orientation: sitl %.2f deg, --sim %.2f deg; "
+  std::printf("position error mean: sitl %.1f mm, --sim (largest of 12 seeds) %.1f mm; orientation: sitl %.2f deg, --sim %.2f deg; "
               "world CPU share %.1f %%, max lateness %.1f ms; longest flight tick interval %.1f ms\n",
               pos, pos_sim, ori, ori_sim, 100 * j["world"]["cpu_share"].get<double>(),
               j["world"]["max_lateness_ms"].get<double>(), max_gap_ms);
