@@ -46,4 +46,31 @@ v=$("$MOMAV" validate momav --json --quiet |
     jq_py "'%d %d %d' % (d['mismatches'], d['as_configured']['mismatches'], d['as_configured']['not_settled'])")
 check docs/allocator.md "momav validate momav: run (a) mismatches, run (b) flagged and not settled" "0 451 43" "$v"
 
+# docs/sitl.md: the in-process orientation sweep (seed 1): orientation error mean 0.200 deg, position 23.3 mm.
+{
+  printf 't_s'; for k in $(seq 0 15); do printf ',ch%d' "$k"; done; printf ',link\n'
+  for row in "0 0 0 0" "1 0 1 0" "3 1 1 0" "6 1 1 1" "56 0 1 0" "62 0 0 0" "63 0 0 0"; do
+    set -- $row
+    printf '%s' "$1"
+    for k in $(seq 0 15); do
+      case $k in 0) v=$2;; 9) v=$3;; 11) v=$4;; *) v=0.5;; esac
+      printf ',%s' "$v"
+    done
+    printf ',1\n'
+  done
+} > "$tmp/sweep.csv"
+v=$("$MOMAV" -q fly --sim --fast --remote-script "$tmp/sweep.csv" --json --no-log --seed 1 2>/dev/null |
+    jq_py "'%.3f %.1f' % (d['orientation_error_deg']['mean'], d['position_error_mm']['mean'])")
+check docs/sitl.md "momav fly --sim --fast --remote-script sweep.csv --seed 1: orientation (deg) and position (mm) error means" "0.200 23.3" "$v"
+
+# docs/sitl.md: the arm-motor fit's RMS errors (needs ../shared and the board firmware).
+log=../shared/reference/arm-actuator/steps-and-chirps.csv
+if [ -f "$log" ] && ls "$(dirname "$MOMAV")"/firmware/libmomav_fw_mcu_servo.so >/dev/null 2>&1; then
+  v=$("$MOMAV" -q arm-fit --log "$log" --json 2>/dev/null |
+      jq_py "'%.4f %.4f; chirps 7/15 deg %.4f %.4f' % (d['firmware_rms_rad'], d['delay_model_rms_rad'], d['segments'][4]['firmware_rms_rad'], d['segments'][5]['firmware_rms_rad'])")
+  check docs/sitl.md "momav arm-fit --log steps-and-chirps.csv: RMS firmware / delay model, firmware on the 7 and 15 deg chirps" "0.0259 0.0263; chirps 7/15 deg 0.0137 0.0322" "$v"
+else
+  echo "skip docs/sitl.md: arm-fit numbers (no ../shared/reference/arm-actuator or no board firmware in this build)"
+fi
+
 exit $fail
