@@ -73,4 +73,21 @@ else
   echo "skip docs/sitl.md: arm-fit numbers (no ../shared/reference/arm-actuator or no board firmware in this build)"
 fi
 
+# docs/sizing.md: the catalog example (208 logs, 207 motor files, 206 with a voltage dependence, 0 rejected)
+# and the ranking (312 candidates, 268 feasible, Lumenier RX2206-13 + 5x5.3 3-blade + 3S 5000 chosen, 14.8 min).
+cat_dir=../shared/reference/thrust-stand-catalog
+if [ -d "$cat_dir/rawdata" ]; then
+  v=$("$MOMAV" motor catalog "$cat_dir/rawdata" --out "$tmp/catalog" --name-key "$cat_dir/name_key.csv" 2>&1 |
+      grep -o '^[0-9]* logs: [0-9]* motor files ([0-9]* with a fitted voltage dependence), [0-9]* rejected')
+  check docs/sizing.md "momav motor catalog ... --name-key ...: counts" \
+    "208 logs: 207 motor files (206 with a fitted voltage dependence), 0 rejected" "$v"
+  out=$("$MOMAV" size --geometry momav --mass 0.45 --catalog "$tmp/catalog" \
+        --battery promodeler_2s_2500_liion lipo_3s_1500 lipo_3s_5000_hardcase --top 1 2>&1)
+  v="$(echo "$out" | grep -o '[0-9]* candidates, [0-9]* feasible'); $(echo "$out" | grep CHOSEN | awk '{print $2, $3, $4, $5, $6, $7, $(NF-1)}')"
+  check docs/sizing.md "momav size --geometry momav --mass 0.45 --catalog ... --battery ...: candidates and the chosen" \
+    "312 candidates, 268 feasible; Lumenier RX2206-13 2000kv Lumenier 5x5.3 3-blade 14.8" "$v"
+else
+  echo "skip docs/sizing.md: catalog numbers (no ../shared/reference/thrust-stand-catalog)"
+fi
+
 exit $fail
