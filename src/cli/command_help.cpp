@@ -69,6 +69,7 @@ const std::vector<CommandHelp>& command_help_table() {
        {"momav bench design --skip-mpi", "momav bench design --np 2 --json   (as root the MPI part runs mpirun --allow-run-as-root)"},
        "docs/design.md"},
       {"bench faults", {"momav bench faults", "momav bench faults --airframe momav --json"}, "docs/faults.md"},
+      {"bench sitl", {"momav bench sitl", "momav bench sitl --duration 20 --nice 0 --json"}, "docs/sitl.md"},
       {"bench robustness",
        {"momav bench robustness", "momav bench robustness --flights 1 --trajectory position-sweep --json"},
        "docs/flight.md"},
