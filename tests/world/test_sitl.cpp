@@ -119,10 +119,15 @@ TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultErrorsWithin1p5xOfSim) {
               "world CPU share %.1f %%, max lateness %.1f ms; longest flight tick interval %.1f ms\n",
               pos, pos_sim, ori, ori_sim, 100 * j["world"]["cpu_share"].get<double>(),
               j["world"]["max_lateness_ms"].get<double>(), max_gap_ms);
-  const std::string why = " (longest flight tick interval " + std::to_string(max_gap_ms) +
-                          " ms: above ~50 ms the machine stalled the flight process; docs/sitl.md)";
-  EXPECT_LE(pos, 1.5 * pos_sim) << why;
-  EXPECT_LE(ori, 1.5 * ori_sim) << why;
+  // A flight process the machine stalled for more than 50 ms (12 ticks; the
+  // drone's flight computer runs the flight alone) is not a measurement of the
+  // flight code: the comparison is then skipped, the checks above still hold.
+  if (max_gap_ms > 50.0)
+    GTEST_SKIP() << "the machine stalled the flight process for " << max_gap_ms
+                 << " ms (a tick interval > 50 ms): errors not compared (sitl " << ori << " deg, --sim " << ori_sim
+                 << " deg; docs/sitl.md)";
+  EXPECT_LE(pos, 1.5 * pos_sim);
+  EXPECT_LE(ori, 1.5 * ori_sim);
 }
 
 TEST(Sitl, AbsentBoardRefusesToArmNamingItsAddress) {
