@@ -156,14 +156,18 @@ TEST(Sitl, StalledBoardsWatchdogFlagReachesTheFlight) {
   const std::string dir = momav::test::temp_dir("sitl_stall");
   const std::string s = write_file(dir, "hover.csv", script({{0, 0, 0, 0.5, 0}, {1, 0, 1, 0.5, 0}, {2, 0.6, 1, 0.5, 0},
                                                             {8, 0.6, 1, 0.5, 0}}));
+  // --rate is a flight option: momav sitl passes it on to momav fly.
   const auto r = run_momav("sitl --stall 0x11@5:50 --remote-script " + s + " --log " + dir + "/f.csv --world-log " +
-                           dir + "/w.csv --json");
+                           dir + "/w.csv --json --rate 200");
   const nlohmann::json j = last_json(r.out);
   ASSERT_TRUE(j.is_object()) << r.out << r.err;
   bool reported = false;
   for (const auto& e : j["flight"]["events"])
     if (e.get<std::string>().find("watchdog flag raised (arm1") != std::string::npos) reported = true;
   EXPECT_TRUE(reported) << j["flight"]["events"].dump();
+  const double ticks = j["flight"]["ticks"].get<double>(), flown_s = j["flight"]["duration_s"].get<double>();
+  EXPECT_GT(ticks, 0.9 * 200 * flown_s) << flown_s;
+  EXPECT_LT(ticks, 1.02 * 200 * flown_s + 2) << flown_s;
   // One raise is reported, not a fault (docs/flight.md: 3 within 2 s latch it).
   EXPECT_TRUE(j["flight"]["faults"].empty()) << j["flight"].dump();
 }

@@ -20,6 +20,12 @@ TEST(WorldCli, BadInputNamesTheOptionOrFile) {
   r = run_momav("sitl --bus /dev/i2c-1");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--bus"), std::string::npos) << r.err;
+  r = run_momav("sitl --nice 30 --remote-script /nonexistent.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--nice"), std::string::npos) << r.err;
+  r = run_momav("bench sitl --duration 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--duration"), std::string::npos) << r.err;
   r = run_momav("arm-fit --log /nonexistent.csv");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("/nonexistent.csv"), std::string::npos) << r.err;
