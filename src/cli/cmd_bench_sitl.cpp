@@ -4,7 +4,9 @@
 // world's CPU share and lateness (did it keep real time?) and the flight
 // loop's compute time per tick (its log's compute_us: the tick's own work,
 // the eight I2C round trips through the world's socket included) and tick
-// interval, against the loop's period.
+// interval, against the loop's period; and how long those round trips took
+// (timed by libmomav_i2c_world.so with MOMAV_I2C_WORLD_TIMES; a tick's
+// transfers are one burst, the next tick's come ~4 ms later).
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -88,7 +90,9 @@ void run(const Args& a) {
                                    fmt::format("--rate={}", a.rate), "--json"};
   std::fprintf(stderr, "momav bench sitl: flying %.0f s in real time (world + flight)...\n", a.duration);
   const pid_t pid = ::fork();
+  const std::string times = (dir / "i2c_times.txt").string();
   if (pid == 0) {
+    ::setenv("MOMAV_I2C_WORLD_TIMES", times.c_str(), 1);
     const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) ::dup2(fd, STDOUT_FILENO);
     const int null = ::open("/dev/null", O_WRONLY);
@@ -113,6 +117,18 @@ void run(const Args& a) {
   std::vector<double> t, us, dt;
   read_flight_log(flog, t, us);
   for (std::size_t k = 1; k < t.size(); ++k) dt.push_back(1e6 * (t[k] - t[k - 1]));
+  // The transfers' round trips, and their sum per burst (a gap over 1 ms starts the next tick's).
+  std::vector<double> rtt_us, burst_us;
+  {
+    std::ifstream tin(times);
+    long long start = 0, dur = 0, prev_end = -1;
+    while (tin >> start >> dur) {
+      rtt_us.push_back(1e-3 * double(dur));
+      if (prev_end < 0 || start - prev_end > 1000000) burst_us.push_back(0);
+      burst_us.back() += 1e-3 * double(dur);
+      prev_end = start + dur;
+    }
+  }
   if (a.keep.empty()) fs::remove_all(dir);
   if (us.size() < 10) throw std::runtime_error("the flight did not arm (fewer than 10 armed ticks)");
   const nlohmann::json& w = j["world"];
@@ -134,6 +150,11 @@ void run(const Args& a) {
                                         {"max", dt.empty() ? 0.0 : *std::max_element(dt.begin(), dt.end())}}},
                   {"p99_fraction_of_period", p99 / period_us},
                   {"exit", j.value("fly_exit", -1)}}},
+      {"i2c", {{"transfers_timed", rtt_us.size()},
+               {"round_trip_us", {{"p50", quantile(rtt_us, 0.5)}, {"p99", quantile(rtt_us, 0.99)},
+                                  {"max", rtt_us.empty() ? 0.0 : *std::max_element(rtt_us.begin(), rtt_us.end())}}},
+               {"per_tick_us", {{"p50", quantile(burst_us, 0.5)}, {"p99", quantile(burst_us, 0.99)},
+                                {"max", burst_us.empty() ? 0.0 : *std::max_element(burst_us.begin(), burst_us.end())}}}}},
       {"world", {{"cpu_share", cpu},
                  {"max_lateness_ms", w.value("max_lateness_ms", 0.0)},
                  {"late_steps_fraction", late_frac},
@@ -154,6 +175,11 @@ void run(const Args& a) {
                              "{:.0f} us; tick interval p99 {:.0f} us, max {:.0f} us\n",
                              us.size(), a.rate, p50, p99, mx, quantile(dt, 0.99),
                              dt.empty() ? 0.0 : *std::max_element(dt.begin(), dt.end()))
+              << fmt::format("I2C through the world's socket: {} transfers, round trip p50 {:.0f} us, p99 {:.0f} us; "
+                             "per tick p50 {:.0f} us, p99 {:.0f} us, max {:.0f} us\n",
+                             rtt_us.size(), quantile(rtt_us, 0.5), quantile(rtt_us, 0.99), quantile(burst_us, 0.5),
+                             quantile(burst_us, 0.99),
+                             burst_us.empty() ? 0.0 : *std::max_element(burst_us.begin(), burst_us.end()))
               << fmt::format("tick p99 = {:.1f} % of the {:.0f} us period -> {}; flight exit {}, world exit {}\n",
                              100 * p99 / period_us, period_us, tick_ok ? "PASS (< 10 %)" : "FAIL (>= 10 %)",
                              j.value("fly_exit", -1), j.value("world_exit", -1));

@@ -5,7 +5,10 @@
 // descriptor ioctl(I2C_FUNCS), ioctl(I2C_SLAVE / I2C_SLAVE_FORCE), ioctl(I2C_SMBUS)
 // quick write, ioctl(I2C_RDWR), read(), write() and close() become transfers
 // of i2c_world_protocol.hpp. Everything else goes to the C library.
-// Without MOMAV_I2C_WORLD nothing is intercepted.
+// Without MOMAV_I2C_WORLD nothing is intercepted. With MOMAV_I2C_WORLD_TIMES=FILE
+// the start and duration of every transfer (CLOCK_MONOTONIC, ns; the first
+// 2^19) are written to FILE at exit, one "start_ns duration_ns" line each
+// (momav bench sitl: how much of a flight tick is the socket's round trips).
 #include <dlfcn.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -15,7 +18,10 @@
 #include <string.h>
 #include <sys/socket.h>
 #include <sys/un.h>
+#include <time.h>
 #include <unistd.h>
+
+#include <cstdio>
 
 #include <atomic>
 #include <cstdint>
@@ -59,8 +65,49 @@ int connect_world(int flags) {
   return fd;
 }
 
+// Transfer times for MOMAV_I2C_WORLD_TIMES (fixed capacity, no allocation).
+constexpr int kMaxTimes = 1 << 19;
+std::int64_t g_start_ns[kMaxTimes], g_dur_ns[kMaxTimes];
+std::atomic<int> g_times{0};
+std::int64_t now_ns() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_MONOTONIC, &ts);
+  return std::int64_t(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+struct TimesWriter {
+  ~TimesWriter() {
+    const char* path = getenv("MOMAV_I2C_WORLD_TIMES");
+    if (!path || !*path) return;
+    if (FILE* f = std::fopen(path, "w")) {
+      const int n = g_times.load() < kMaxTimes ? g_times.load() : kMaxTimes;
+      for (int k = 0; k < n; ++k) std::fprintf(f, "%lld %lld\n", (long long)g_start_ns[k], (long long)g_dur_ns[k]);
+      std::fclose(f);
+    }
+  }
+} g_times_writer;
+bool record_times() {
+  static const bool on = [] {
+    const char* p = getenv("MOMAV_I2C_WORLD_TIMES");
+    return p && *p;
+  }();
+  return on;
+}
+
+int transfer_once(int fd, char op, int addr, const void* out, int n, void* in);
 // One transfer; returns bytes transferred or -errno.
 int transfer(int fd, char op, int addr, const void* out, int n, void* in) {
+  if (!record_times()) return transfer_once(fd, op, addr, out, n, in);
+  const std::int64_t t0 = now_ns();
+  const int r = transfer_once(fd, op, addr, out, n, in);
+  const int k = g_times.fetch_add(1);
+  if (k < kMaxTimes) {
+    g_start_ns[k] = t0;
+    g_dur_ns[k] = now_ns() - t0;
+  }
+  return r;
+}
+
+int transfer_once(int fd, char op, int addr, const void* out, int n, void* in) {
   if (n < 0 || n > kI2cMaxTransfer) return -EINVAL;
   std::uint8_t req[4 + kI2cMaxTransfer];
   req[0] = std::uint8_t(op);
