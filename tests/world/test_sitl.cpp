@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -273,4 +274,33 @@ TEST(Sitl, RestartedFlightFindsTheBoardsAndArmsAgain) {
   EXPECT_NE(k.fly2_err.find("controllers answered"), std::string::npos) << k.fly2_err;
   EXPECT_FALSE(k.fly2["armed_at_s"].is_null()) << k.fly2.dump();
   EXPECT_TRUE(k.fly2["faults"].empty()) << k.fly2.dump();
+}
+
+// momav bench sitl runs world + flight and measures both: the world's CPU
+// share, the flight's ticks, and each I2C transfer timed in the flight process.
+TEST(Sitl, BenchSitlReportsTheWorldAndTheFlightTick) {
+  MOMAV_REQUIRE_FIRMWARE();
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = run_momav("bench sitl --duration 4 --json");
+  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const nlohmann::json j = last_json(r.out);
+  ASSERT_TRUE(j.is_object()) << r.out << r.err;
+  EXPECT_EQ(j["flight"]["exit"], 0) << j.dump();
+  EXPECT_EQ(j["world"]["exit"], 0) << j.dump();
+  const double cpu = j["world"]["cpu_share"];
+  EXPECT_GT(cpu, 0.0);
+  EXPECT_LT(cpu, 1.0);
+  // Armed from 1 s of the script at least to its end at 4 s (then it lands
+  // and disarms), at 250 Hz; never more ticks than the run's wall time holds.
+  const double ticks = j["flight"]["armed_ticks"];
+  EXPECT_GT(ticks, 0.8 * 3 * 250);
+  EXPECT_LT(ticks, 250 * run_s + 2);
+  // Every tick writes the throttles and the three arm boards' set-points and reads all four: 8 transfers.
+  EXPECT_GE(j["i2c"]["transfers_timed"].get<double>(), 8 * ticks);
+  const auto& c = j["flight"]["compute_us"];
+  EXPECT_LE(c["p50"].get<double>(), c["p99"].get<double>());
+  EXPECT_LE(c["p99"].get<double>(), c["max"].get<double>());
+  // The exit status says whether the targets held (0) or not (3), never an error.
+  EXPECT_TRUE(r.status == 0 || r.status == 3) << r.status << r.err;
+  EXPECT_EQ(r.status == 0, j["pass"].get<bool>());
 }
