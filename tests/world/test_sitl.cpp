@@ -129,10 +129,11 @@ TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultPositionWithin1p5xOrientation
                  << " deg; docs/sitl.md)";
   EXPECT_LE(pos, 1.5 * pos_sim);
   // The orientation error does not hold to 1.5x (docs/sitl.md "What it found"):
-  // where the sweep idles motors in the fitted motors' dead band (no thrust
-  // below u = 0.098, the allocator counts 0.65 N) the attitude drifts by
-  // several degrees on some runs, and SITL, whose firmware arm lags ~4 ms
-  // more at 2-8 Hz, falls into that more often: unstalled runs measured
+  // the allocator's linear motors differ from the fitted ones the world flies
+  // (no thrust below u = 0.098 where the allocator counts 0.65 N at idle), and
+  // where the sweep idles motors the attitude drifts by several degrees on
+  // some runs; SITL, whose firmware arm lags ~4 ms more at 2-8 Hz, falls into
+  // that more often: unstalled runs measured
   // 0.6-2.0x of this reference (n = 4). The bound held here is 3x; with linear
   // motors in both (the allocator's own model) SITL gave 1.08x of the largest seed.
   EXPECT_LE(ori, 3.0 * ori_sim);
