@@ -19,7 +19,7 @@
 
 #include "core/airframe.hpp"
 
-namespace momav {
+namespace momav::core {
 
 struct AirframeFile {
   std::string origin;  // the path (or name) messages name
@@ -50,4 +50,4 @@ Airframe airframe_from_yaml(const YAML::Node& root, const std::string& origin);
 // given. Reading it back gives the same model (numbers to 12 significant digits).
 std::string airframe_yaml(const Airframe& af, const std::string& comment = "");
 
-}  // namespace momav
+}  // namespace momav::core

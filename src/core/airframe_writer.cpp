@@ -7,7 +7,7 @@
 
 #include "core/airframe_file.hpp"
 
-namespace momav {
+namespace momav::core {
 namespace {
 
 std::string vec(const Eigen::Vector3d& v) { return fmt::format("[{:.12g}, {:.12g}, {:.12g}]", v.x(), v.y(), v.z()); }
@@ -68,4 +68,4 @@ std::string airframe_yaml(const Airframe& af, const std::string& comment) {
   return s;
 }
 
-}  // namespace momav
+}  // namespace momav::core

@@ -14,7 +14,7 @@
 #include "io/yaml_keys.hpp"
 #include "io/text_file.hpp"
 
-namespace momav {
+namespace momav::core {
 namespace {
 
 struct Ctx {
@@ -211,4 +211,4 @@ AirframeFile read_airframe_file(const std::string& path) {
 
 Airframe load_airframe(const std::string& path) { return read_airframe_file(path).airframe; }
 
-}  // namespace momav
+}  // namespace momav::core

@@ -8,7 +8,7 @@
 
 #include "core/hover_problem.hpp"
 
-namespace momav {
+namespace momav::core {
 
 HoverObjective parse_hover_objective(const std::string& name, const std::string& option);
 const char* hover_objective_name(HoverObjective o);  // "least-squares" | "minmax"
@@ -20,4 +20,4 @@ const char* to_string(HoverSolver s);  // "auto" | "closed-form" | "ipopt"
 MinMaxFastMethod parse_minmax_method(const std::string& name, const std::string& option);
 const char* to_string(MinMaxFastMethod m);
 
-}  // namespace momav
+}  // namespace momav::core

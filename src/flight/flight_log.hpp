@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace momav {
+namespace momav::flight {
 
 // Per-arm columns have room for 12 arms; the log's arm_count() of them are used.
 constexpr int kFlightLogMaxArms = 12;
@@ -87,4 +87,4 @@ class FlightLog {
   void* sink_user_ = nullptr;
 };
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -5,7 +5,8 @@
 #include "flight/allocation/allocator_settings.hpp"
 #include "io/errors.hpp"
 
-namespace momav {
+namespace momav::flight {
+using namespace momav::core;
 
 FlyableAirframe flyable_airframe(const AirframeFile& file) {
   if (!file.airframe.mass_kg) throw InputError(file.origin, "mass_kg", "missing (needed to fly)");
@@ -48,4 +49,4 @@ VehicleStack::VehicleStack(const FlyableAirframe& af, const hw::HardwareConfig& 
 
 VehicleStack::~VehicleStack() = default;
 
-}  // namespace momav
+}  // namespace momav::flight

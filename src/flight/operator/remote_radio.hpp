@@ -17,7 +17,7 @@ namespace momav::io {
 class AtomicFile;
 }
 
-namespace momav {
+namespace momav::flight {
 
 RadioFrame to_radio_frame(const hw::RadioChannelFrame& f, const RemoteConfig& c);
 
@@ -67,4 +67,4 @@ class SerialRadio final : public RadioSource {
   int read_errors_ = 0;
 };
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -14,7 +14,8 @@
 #include "io/errors.hpp"
 
 using namespace momav;
-using namespace momav::natnet;
+using namespace momav::flight;
+using namespace momav::flight::natnet;
 
 namespace {
 Frame one_body_frame() {
