@@ -134,7 +134,7 @@ TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultPositionWithin1p5xOrientation
   // where the sweep idles motors the attitude drifts by several degrees on
   // some runs; SITL, whose firmware arm lags ~4 ms more at 2-8 Hz, falls into
   // that more often: unstalled runs measured
-  // 0.6-2.0x of this reference (n = 4). The bound held here is 3x; with linear
+  // 0.6-2.0x of this reference (n = 5). The bound held here is 3x; with linear
   // motors in both (the allocator's own model) SITL gave 1.08x of the largest seed.
   EXPECT_LE(ori, 3.0 * ori_sim);
 }
