@@ -9,6 +9,31 @@
 
 namespace momav::flight {
 
+std::optional<double> descent_speed_before(const std::vector<FlightLogRow>& rows, std::size_t k, double window_s) {
+  if (k >= rows.size()) return std::nullopt;
+  // New pose samples only: a row repeats the last pose until the next frame arrives.
+  double n = 0, st = 0, sz = 0, stt = 0, stz = 0;
+  const double t0 = rows[k].t_s;
+  for (std::size_t i = k + 1; i-- > 0;) {
+    const FlightLogRow& x = rows[i];
+    if (t0 - x.t_s > window_s + 1e-9) break;
+    if (i > 0 && x.position_m[0] == rows[i - 1].position_m[0] && x.position_m[1] == rows[i - 1].position_m[1] &&
+        x.position_m[2] == rows[i - 1].position_m[2])
+      continue;
+    const double t = x.t_s - t0, z = x.position_m[2];
+    n += 1, st += t, sz += z, stt += t * t, stz += t * z;
+  }
+  const double den = n * stt - st * st;
+  if (n < 3 || !(den > 0)) {  // too few frames in the window: the difference over it
+    std::size_t j = k;
+    while (j > 0 && t0 - rows[j - 1].t_s <= window_s + 1e-9) --j;
+    const double dt = t0 - rows[j].t_s;
+    if (!(dt > 0)) return std::nullopt;
+    return std::abs(rows[k].position_m[2] - rows[j].position_m[2]) / dt;
+  }
+  return std::abs((n * stz - st * sz) / den);
+}
+
 namespace {
 FlightOutcome observe(const FlightLog& log, const FlightLoop& loop, const OperatorLogic* op) {
   FlightOutcome r;
@@ -49,9 +74,7 @@ FlightOutcome observe(const FlightLog& log, const FlightLoop& loop, const Operat
   if (!r.takeoff_at_s) return r;
   for (; k < rows.size(); ++k)
     if (rows[k].position_m[2] < z_arm + 0.02) {
-      const std::size_t j = k >= 3 ? k - 3 : 0;
-      const double dt = rows[k].t_s - rows[j].t_s;
-      if (dt > 0) r.touchdown_speed_m_s = std::abs(rows[k].position_m[2] - rows[j].position_m[2]) / dt;
+      r.touchdown_speed_m_s = descent_speed_before(rows, k);
       break;
     }
   const auto& last = rows.back();

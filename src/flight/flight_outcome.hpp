@@ -4,7 +4,8 @@
 // failsafe that ran. flight_outcome() estimates take-off and touchdown from
 // the logged pose (the real drone: motion capture): take-off = the height
 // 0.05 m above the arming height, touchdown = back within 0.02 m of it, its
-// speed from the logged heights. The simulator replaces them with the
+// speed the slope of a line fitted to the motion-capture heights of the last
+// 0.1 s before it (descent_speed_before). The simulator replaces them with the
 // contact model's ground truth (SimFlight::outcome).
 //
 // The outcome (classify_outcome, thresholds in OutcomeThresholds), the first
@@ -62,6 +63,16 @@ struct OutcomeThresholds {
   double orientation_error_deg = 30.0;
   double error_hold_s = 0.5;
 };
+
+struct FlightLogRow;
+// Vertical speed (m/s, >= 0) at row k: the least-squares slope of z over the
+// rows of the `window_s` before it that carry a new pose (a row repeats the
+// last pose until the next frame). Motion capture is slower than the loop
+// (120 Hz vs 250 Hz): a difference over a few rows spans one or two frames
+// and is off by up to 2x; the fit over ~12 frames (1 mm noise: about 0.01 m/s) is not.
+// nullopt without rows.
+std::optional<double> descent_speed_before(const std::vector<FlightLogRow>& rows, std::size_t k,
+                                           double window_s = 0.1);
 
 // Ends in classify_outcome().
 FlightOutcome flight_outcome(const FlightLog& log, const FlightLoop& loop, const OperatorLogic* op);
