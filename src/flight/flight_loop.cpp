@@ -14,7 +14,7 @@ namespace momav {
 FlightLoop::FlightLoop(const Airframe& af, Allocator& alloc, PoseController& pid, hw::MomavLink& link,
                        PoseSource& pose, const SetpointSource& sp, FlightLog& log, FlightLoopOptions o)
     : af_(af), alloc_(alloc), pid_(pid), link_(link), pose_(pose), sp_(sp), log_(log), o_(o), est_(o.estimator),
-      detector_(o.failure_detection), gate_(o.pose_gate) {}
+      detector_(o.failure_detection), gate_(o.pose_gate), shaper_(o.shaper) {}
 
 void FlightLoop::latch(Fault f, double now, const char* detail) {
   if (!arming_.latch(f)) return;
@@ -66,6 +66,7 @@ void FlightLoop::arm_now(double now) {
   z_armed_ = pose_sample_.position_m.z();
   ever_armed_ = true;
   pid_.reset();
+  shaper_.reset(pose_sample_.position_m, pose_sample_.orientation);  // set-points start where the drone is
   ArmVector a(af_.arm_count());
   for (int i = 0; i < af_.arm_count(); ++i) a[i] = hw_.arm_position_rad[i];
   alloc_.reset(a);
@@ -198,6 +199,7 @@ bool FlightLoop::tick(double now) {
     const double tt = now - t_armed_;
     sp = op_ ? operator_setpoint() : sp_.at(tt);
     if (relax_) sp = relaxed_setpoint(sp, now, dt);
+    sp = shaper_.step(sp, dt);
     PoseTarget target{sp.position_m, sp.orientation, sp.velocity_m_s, sp.angular_velocity_rad_s,
                       sp.acceleration_m_s2, sp.angular_acceleration_rad_s2};
     const bool polyfit = o_.estimator.kind == EstimatorKind::PolynomialFit;

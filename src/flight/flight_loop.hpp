@@ -19,6 +19,7 @@
 #include "flight/pose_controller.hpp"
 #include "flight/pose_input/pose_gate.hpp"
 #include "flight/pose_input/pose_source.hpp"
+#include "flight/setpoint_shaper.hpp"
 #include "flight/setpoint_source.hpp"
 #include "flight/tick_observer.hpp"
 #include "flight/pose_input/state_estimator.hpp"
@@ -49,6 +50,8 @@ struct FlightLoopOptions {
   double safe_disarm_height_m = 0.2;
   // Plausibility of every pose before the estimator and the controllers see it (pose_input/pose_gate.hpp).
   PoseGateOptions pose_gate;
+  // Every set-point passes this shaper before the pose controller (flight/setpoint_shaper.hpp).
+  SetpointShaperConfig shaper;
 };
 
 class OperatorLogic;
@@ -98,6 +101,7 @@ class FlightLoop {
   double first_armed_time_s() const { return t_first_armed_; }  // -1: never armed
   int wrench_rejections() const { return wrench_rejections_; }
   const FailureDetector& failure_detector() const { return detector_; }
+  const SetpointShaper& setpoint_shaper() const { return shaper_; }
   // Poses rejected before the estimator (non-finite, outside the volume, not advancing, a jump).
   const PoseRejectionCounts& pose_rejections() const { return gate_.counts(); }
   // After a detected failure: relax the orientation set-point or land
@@ -156,6 +160,7 @@ class FlightLoop {
   bool landing_requested_ = false, completed_ = false;
   int signals_ = 0;
   PoseGate gate_;
+  SetpointShaper shaper_;
   bool rejection_logged_[8] = {};
   bool hangup_seen_ = false;
 };

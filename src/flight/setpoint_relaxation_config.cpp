@@ -19,8 +19,9 @@ SetpointRelaxationConfig config_from(const YAML::Node& flight, const std::string
   SetpointRelaxationConfig c;
   if (!flight || flight.IsNull()) return c;
   if (!flight.IsMap()) throw InputError(file, "flight", "expected a mapping");
-  // `flight:` holds only this section: a misspelt name must not mean the defaults.
-  io::check_yaml_keys(flight, {"setpoint_relaxation"}, file, "flight");
+  // `flight:` holds only these sections (the others: setpoint_shaper.hpp, flight_loop.hpp): a misspelt
+  // name must not mean the defaults.
+  io::check_yaml_keys(flight, {"setpoint_relaxation", "setpoint_shaper", "stale_pose"}, file, "flight");
   const YAML::Node s = flight["setpoint_relaxation"];
   if (!s || s.IsNull()) return c;
   if (!s.IsMap()) throw InputError(file, "flight.setpoint_relaxation", "expected a mapping");

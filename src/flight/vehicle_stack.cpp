@@ -36,6 +36,7 @@ VehicleStack::VehicleStack(const FlyableAirframe& af, const hw::HardwareConfig& 
   if (a.inertia_kg_m2) pid_->set_inertia(*a.inertia_kg_m2);
   FlightLoopOptions lo = o.loop;
   lo.failure_detection = hardware.failure_detection;
+  lo.shaper = setpoint_shaper_config(af_.file);
   loop_ = std::make_unique<FlightLoop>(a, *alloc_, *pid_, link, pose, setpoints, log, lo);
   if (o.radio) {
     op_ = std::make_unique<OperatorLogic>(*o.remote, *o.radio);

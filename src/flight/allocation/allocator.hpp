@@ -50,6 +50,7 @@ struct AllocatorOutput {
   double objective = 0;      // O of the output (0 for the pseudoinverse)
   int consecutive_failures = 0;
   bool wrench_limited = false;  // the set-point was brought back inside what the motors produce (flight/allocation/wrench_limiter.hpp)
+  bool arm_step_bounded = false;  // an arm set-point was held to what the arm can follow in one tick
 };
 
 // Counters since construction / reset(), for benches and logs.
@@ -61,6 +62,8 @@ struct AllocatorStats {
   long nonfinite = 0;       // solves that produced NaN/inf
   long faults = 0;          // times max_fail was reached
   long limited = 0;         // set-points brought back inside what the motors produce
+  long cone_projected = 0;  // ... of which the force was outside the force cone
+  long arm_steps_bounded = 0;  // solves whose arm set-points were held to the arm's reach in one tick
 };
 
 class Allocator {

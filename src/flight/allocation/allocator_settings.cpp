@@ -66,6 +66,12 @@ void validate_allocator_settings(const AllocatorSettings& s, const std::string& 
   pos(s.tol_O, "tol_O");
   if (s.max_iter < 1) bad("max_iter", fmt::format("must be >= 1, got {}", s.max_iter));
   if (s.max_fail < 1) bad("max_fail", fmt::format("must be >= 1, got {}", s.max_fail));
+  if (!(s.force_cone_margin_deg >= 0 && s.force_cone_margin_deg < 90))
+    bad("force_cone_margin_deg", fmt::format("must be in [0, 90), got {}", s.force_cone_margin_deg));
+  if (!(s.force_cone_min_lift >= 0 && s.force_cone_min_lift <= 1))
+    bad("force_cone_min_lift", fmt::format("must be in [0, 1], got {}", s.force_cone_min_lift));
+  pos(s.arm_max_speed_rad_s, "arm_max_speed_rad_s");
+  nonneg(s.arm_step_margin_rad, "arm_step_margin_rad");
 }
 
 AllocatorSettings parse_allocator_section(const YAML::Node& node, const std::string& origin) {
@@ -88,6 +94,10 @@ AllocatorSettings parse_allocator_section(const YAML::Node& node, const std::str
     else if (key == "tol_O") s.tol_O = number(origin, v, key);
     else if (key == "max_iter") s.max_iter = integer(origin, v, key);
     else if (key == "max_fail") s.max_fail = integer(origin, v, key);
+    else if (key == "force_cone_margin_deg") s.force_cone_margin_deg = number(origin, v, key);
+    else if (key == "force_cone_min_lift") s.force_cone_min_lift = number(origin, v, key);
+    else if (key == "arm_max_speed_rad_s") s.arm_max_speed_rad_s = number(origin, v, key);
+    else if (key == "arm_step_margin_rad") s.arm_step_margin_rad = number(origin, v, key);
     else if (key == "lower_band_penalty") {
       try {
         s.lower_band_penalty = v.as<bool>();

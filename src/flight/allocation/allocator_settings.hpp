@@ -38,6 +38,15 @@ struct AllocatorSettings {
   double tol_O = 1.0e-3;     // ... and |O - O_prev| / O < tol_O
   int max_iter = 16;         // iterations before a solve counts as failed
   int max_fail = 4;          // consecutive failures before the throttles are cut
+  // Safety bounds of the flight (flight/allocation/wrench_limiter.hpp, sqp_allocator.hpp; docs/flight.md):
+  // the world force stays in a cone around up whose half-angle is the smallest angle between the body's
+  // z axis and a rotating arm's axis line, less force_cone_margin_deg, with at least force_cone_min_lift
+  // x the weight upwards; an arm set-point moves per tick by at most arm_max_speed_rad_s x dt plus
+  // arm_step_margin_rad (the arm actuator's fitted rate limit, docs/flight.md: 14.56 rad/s).
+  double force_cone_margin_deg = 10.0;
+  double force_cone_min_lift = 0.0;
+  double arm_max_speed_rad_s = 14.56;
+  double arm_step_margin_rad = 0.2;
   SqpVariant variant = SqpVariant::Guarded;
 };
 

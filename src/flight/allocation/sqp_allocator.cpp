@@ -15,6 +15,8 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 SqpAllocator::SqpAllocator(const Airframe& airframe, const AllocatorSettings& settings) : model_(airframe, settings) {
   if (airframe.mass_kg) hover_force_N_ = *airframe.mass_kg * airframe.gravity_m_s2;
+  cone_.half_angle_rad = force_cone_half_angle(airframe, settings.force_cone_margin_deg * M_PI / 180.0);
+  cone_.min_lift_N = settings.force_cone_min_lift * hover_force_N_;
   const int n = model_.arms();
   H_.resize(2 * n + 6, 2 * n + 6);
   K_.resize(2 * n + 6);
@@ -185,7 +187,11 @@ bool SqpAllocator::direction_guarded(const Wrench& t, double dt, ArmVector& du, 
 // max_fail count; then the output (throttles clamped to [0, 1]).
 const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
   ++stats_.solves;
+  out_.arm_step_bounded = false;
   if (fault_) return latched_fault_output();  // latched until reset()
+  // Where the arms were commanded last (or measured at reset): what this solve's arm steps are bounded from.
+  have_arm_ref_ = have_prev_ || have_history_;
+  if (have_arm_ref_) arm_ref_ = have_prev_ ? out_.arm_angle_rad : a_prev_;
   Wrench t = body_wrench(in);
   const double dt = in.dt_s;
   const bool input_ok = t.allFinite() && std::isfinite(dt) && dt > 0;
@@ -207,7 +213,43 @@ const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
   } else {
     fall_back(t, dt, input_ok, unproducible);
   }
+  if (input_ok && !fault_) bound_arm_steps(t, dt);
   return publish(t, dt, input_ok);
+}
+
+// No arm set-point moves further in one tick than the arm actuator can follow (its rate limit times dt)
+// plus the margin: a pseudoinverse answer that flips an arm, or an arm near its singularity, turns at
+// that rate instead. The throttles are then the least-norm correction at the bounded angles (exact where
+// the wrench is still reachable there; otherwise clamped to [0, 1] and the residual reported).
+double SqpAllocator::arm_step_limit(double dt) const {
+  const AllocatorSettings& s = model_.settings();
+  return s.arm_max_speed_rad_s * dt + s.arm_step_margin_rad;
+}
+
+bool SqpAllocator::clamp_arm_steps(double dt) {
+  if (!have_arm_ref_) return false;
+  const double step = arm_step_limit(dt);
+  bool clamped = false;
+  for (int i = 0; i < model_.arms(); ++i) {
+    if (model_.arm_jammed(i) || !std::isfinite(a_(i))) continue;
+    const double lo = arm_ref_(i) - step, hi = arm_ref_(i) + step;
+    if (a_(i) < lo || a_(i) > hi) {
+      a_(i) = std::clamp(a_(i), lo, hi);
+      clamped = true;
+    }
+  }
+  return clamped;
+}
+
+void SqpAllocator::bound_arm_steps(const Wrench& t, double dt) {
+  if (!have_arm_ref_) return;  // the first solve from scratch: no arm angle known
+  const bool bounded = clamp_arm_steps(dt);
+  if (!bounded) return;
+  ++stats_.arm_steps_bounded;
+  out_.arm_step_bounded = true;
+  const ArmVector u0 = u_;
+  if (!restore_feasibility(t) && !u_.allFinite()) u_ = u0;
+  estimate_multipliers(dt);
 }
 
 const AllocatorOutput& SqpAllocator::latched_fault_output() {
@@ -224,8 +266,9 @@ const AllocatorOutput& SqpAllocator::latched_fault_output() {
 // count as a failure: returns true then.
 bool SqpAllocator::limit_setpoint_wrench(const AllocatorInput& in, Wrench& t) {
   const Eigen::Vector3d Fref = in.orientation.conjugate() * Eigen::Vector3d(0, 0, hover_force_N_);
-  const LimitedWrench lw = limit_wrench(model_, t, Fref);
-  if (lw.limit == WrenchLimit::Inside) return false;
+  const LimitedWrench lw = limit_wrench(model_, t, Fref, 1.0, hover_force_N_ > 0 ? &cone_ : nullptr);
+  if (lw.cone_projected) ++stats_.cone_projected;
+  if (lw.limit == WrenchLimit::Inside && !lw.cone_projected) return false;
   t = lw.wrench;
   out_.wrench_limited = true;
   ++stats_.limited;

@@ -13,6 +13,10 @@
 // iterations with its best valid iterate; and only non-finite values or an
 // unproducible wrench count towards max_fail (a fallback to the exact
 // pseudoinverse allocation of a producible wrench is valid and does not).
+// The world force is first kept inside the force cone around up
+// (wrench_limiter.hpp), and no arm set-point moves by more than the arm
+// actuator can follow in one tick plus a margin (allocator.arm_max_speed_rad_s,
+// arm_step_margin_rad; bound_arm_steps in sqp_allocator.cpp).
 //
 // settings.variant selects the iteration:
 //   * Paper: Alg. 1 as written (full KKT matrix, PartialPivLU, alpha only);
@@ -23,6 +27,7 @@
 
 #include "flight/allocation/allocation_model.hpp"
 #include "flight/allocation/allocator.hpp"
+#include "flight/allocation/wrench_limiter.hpp"
 
 namespace momav {
 
@@ -75,6 +80,9 @@ class SqpAllocator final : public Allocator {
                    const Eigen::Matrix<double, 6, 1>& dl, double alpha);
   bool recover(const Wrench& t, double dt, bool finite, double best_O);
   void fall_back(const Wrench& t, double dt, bool input_ok, bool unproducible);
+  void bound_arm_steps(const Wrench& t, double dt);
+  double arm_step_limit(double dt) const;
+  bool clamp_arm_steps(double dt);  // true when an arm angle was held to its reach from arm_ref_
   const AllocatorOutput& publish(const Wrench& t, double dt, bool input_ok);
 
   AllocationModel model_;
@@ -88,6 +96,9 @@ class SqpAllocator final : public Allocator {
   int consecutive_failures_ = 0;
   double rho_ = 0;  // l1 merit penalty parameter (guarded)
   double hover_force_N_ = 0;  // m g: the reference force of wrench limiting (flight/allocation/wrench_limiter.hpp)
+  ForceCone cone_;            // the world force's cone (wrench_limiter.hpp), from the airframe and settings
+  ArmVector arm_ref_;         // bound_arm_steps: the angles this solve starts from
+  bool have_arm_ref_ = false;
   ArmVector u_start_, a_start_, u_best_, a_best_;  // start of the solve, best valid iterate
   Eigen::Matrix<double, 6, 1> lambda_best_ = Eigen::Matrix<double, 6, 1>::Zero();
   // Work space (members, so a solve allocates nothing).

@@ -19,6 +19,22 @@
 //  3. if F_ref alone is not producible (the airframe cannot hover at this
 //     orientation), the whole wrench is scaled towards zero and the result is
 //     reported as unproducible (the allocator counts it towards max_fail).
+// Before these stages the FORCE CONE (when given): the force is projected
+// (Euclidean, closed form) onto the set
+//   C = { F : F . up >= f_min,  |F - (F . up) up| <= tan(theta) (F . up) },
+// up the world's up direction (in the body frame: up_b = R^T e_z), theta the
+// cone's half-angle and f_min the least upward force; the torque is kept.
+// Why a cone: a rotating arm turns its thrust within the plane normal to its
+// axis. Asked for a force direction d, an arm thrusts roughly along d's
+// projection onto that plane; going from hover (d = up) to a d tilted by
+// theta, that projection keeps pointing to the same side as up's
+// (proj(d) . proj(up) = sin g sin(g - theta) >= 0 for the worst d, g the
+// angle between up and the arm's axis line) exactly while theta <= g: past
+// it the arm would have to swing through its axis (the dead zone: thrust
+// sideways, a half turn of the arm). So theta = min_i g_i - margin, with g_i
+// taken at the airframe's level hover (up = body z): force_cone_half_angle().
+// A downward (or sideways) force, which would turn every arm round, never
+// reaches the allocator.
 // Why torque first: the torque holds the orientation, and the force is
 // applied through that orientation; a fully actuated airframe that loses its
 // attitude also loses the direction of its force, while a force shortfall
@@ -35,13 +51,26 @@ struct LimitedWrench {
   Wrench wrench;            // body frame, producible unless Unproducible
   WrenchLimit limit = WrenchLimit::Inside;
   double scale = 1.0;       // k of the stage that applied
+  bool cone_projected = false;  // the force was outside the force cone
 };
+
+struct ForceCone {
+  double half_angle_rad = 0;  // theta
+  double min_lift_N = 0;      // f_min
+};
+// theta for an airframe: the smallest angle between the body z axis and a
+// rotating arm's axis line, less margin_rad (at least 5 degrees; an airframe
+// without rotating arms: 90 degrees less the margin).
+double force_cone_half_angle(const Airframe& airframe, double margin_rad);
+// The Euclidean projection of `force` onto C (above); `up` a unit vector.
+Eigen::Vector3d project_into_force_cone(const Eigen::Vector3d& force, const Eigen::Vector3d& up, const ForceCone& cone);
 
 // Largest k in [0, 1] with max_i |x0_i + k (x1_i - x0_i)| <= u_max, x0
 // assumed inside (interleaved (c, s) pairs).
 double largest_inside_scale(const DofVector& x0, const DofVector& x1, int arms, double u_max);
 
+// `cone`: the force cone around reference_force_body's direction (nullptr: none).
 LimitedWrench limit_wrench(const AllocationModel& model, const Wrench& target, const Eigen::Vector3d& reference_force_body,
-                           double u_max = 1.0);
+                           double u_max = 1.0, const ForceCone* cone = nullptr);
 
 }  // namespace momav

@@ -38,10 +38,12 @@ TEST(AllocatorRobustness, MillionNoisySolvesAroundHoverNeverFault) {
   const int ticks = 2000;  // per orientation: 500 x 2000 = 10^6 solves
   std::mt19937 rng(10);
   std::normal_distribution<double> n01(0.0, 1.0);
-  long solves = 0, faults = 0, out_of_range = 0, invalid = 0, fallbacks = 0, limited = 0, nonfinite = 0;
+  long solves = 0, faults = 0, out_of_range = 0, invalid = 0, fallbacks = 0, limited = 0, nonfinite = 0, bounded = 0;
+  const double arm_reach = settings.arm_max_speed_rad_s * 0.004 + settings.arm_step_margin_rad;
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t g = 0; g < grid.points.size(); ++g) {
     SqpAllocator sqp(af, settings);
+    ArmVector prev_a;
     const Eigen::Quaterniond q0 = orientation_of(grid.points[g]);
     // Noise as the pose PID makes it from 1 mm / 0.3 deg mocap noise through
     // the polynomial-fit estimator (docs/flight.md): force ~ N(0, 1 N) per
@@ -63,21 +65,27 @@ TEST(AllocatorRobustness, MillionNoisySolvesAroundHoverNeverFault) {
       if (!o.throttle.allFinite() || !o.arm_angle_rad.allFinite()) ++nonfinite;
       if (o.throttle.minCoeff() < 0.0 || o.throttle.maxCoeff() > 1.0) ++out_of_range;
       if (o.status == AllocatorStatus::Fallback) ++fallbacks;
+      // No arm set-point moves further per tick than the arm can follow (flagged when that was binding).
+      if (k > 0 && (o.arm_angle_rad - prev_a).cwiseAbs().maxCoeff() > arm_reach + 1e-12) ++out_of_range;
+      prev_a = o.arm_angle_rad;
       if (o.wrench_limited) {
         ++limited;
+      } else if (o.arm_step_bounded) {
+        ++bounded;
       } else if ((drag.actuator_wrench(o.throttle, o.arm_angle_rad) - body_wrench(in)).norm() > settings.tol_G * 1.01) {
         ++invalid;
       }
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("%ld solves in %.1f s: %ld faults, %ld fallbacks (pseudoinverse, valid), %ld limited, %ld invalid\n",
-              solves, wall, faults, fallbacks, limited, invalid);
+  std::printf("%ld solves in %.1f s: %ld faults, %ld fallbacks (pseudoinverse, valid), %ld limited, %ld arm steps "
+              "bounded, %ld invalid\n", solves, wall, faults, fallbacks, limited, bounded, invalid);
   if (kOrientations == 500) EXPECT_GE(solves, 1000000);
   EXPECT_EQ(faults, 0);
   EXPECT_EQ(out_of_range, 0);
   EXPECT_EQ(nonfinite, 0);
   EXPECT_EQ(invalid, 0);
+  EXPECT_LT(bounded, solves / 1000);  // rare: the arms' reach binds only near their singularities
 }
 
 TEST(WrenchLimiter, ClosedFormScaleMatchesBisectionAndKeepsTheTorqueFirst) {
