@@ -1,7 +1,9 @@
+// The flight loop (flight/flight_loop.hpp): tick() and its steps, in the order they run.
 #include "flight/flight_loop.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 
 #include "flight/operator/operator_logic.hpp"
@@ -14,14 +16,420 @@ namespace momav {
 FlightLoop::FlightLoop(const Airframe& af, Allocator& alloc, PoseController& pid, hw::MomavLink& link,
                        PoseSource& pose, const SetpointSource& sp, FlightLog& log, FlightLoopOptions o)
     : af_(af), alloc_(alloc), pid_(pid), link_(link), pose_(pose), sp_(sp), log_(log), o_(o), est_(o.estimator),
-      detector_(o.failure_detection), gate_(o.pose_gate), shaper_(o.shaper) {}
+      detector_(o.failure_detection), gate_(o.pose_gate), shaper_(o.shaper),
+      stale_(o.stale_pose, af.mass_kg.value_or(0.0), af.gravity_m_s2) {}
+
+// ---- tick ----
+
+bool FlightLoop::tick(double now) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double dt = tick_period(now);
+  handle_signals(now);
+  const bool fresh = poll_pose(now);
+  pose_failsafe(now, fresh);
+  apply_landing_request(now);
+  arming_step(now, dt, fresh);
+  Setpoint sp;
+  FlightLogRow row;
+  const bool open_loop = arming_.armed() && stale_.active();
+  if (arming_.armed()) {
+    if (open_loop) {
+      stale_pose_control(now, dt, row);
+      sp.position_m = stale_.predicted_position();
+      sp.orientation = stale_.orientation();
+    } else {
+      sp = flown_setpoint(now, dt);
+      control(sp, now, dt, row);
+      end_of_setpoints(now);
+    }
+  }
+  outputs_and_telemetry(now);
+  detect_failures(now);
+  battery_check(now);
+  watchdog_check(now);
+  log_row(row, sp, open_loop, now, wall0);
+  return keep_going(now);
+}
+
+double FlightLoop::tick_period(double now) {
+  double dt = now - last_tick_t_;
+  if (!(dt > 0) || dt > 10.0 / o_.rate_hz) dt = 1.0 / o_.rate_hz;
+  last_tick_t_ = now;
+  return dt;
+}
+
+// SIGINT/SIGTERM: the first one lands when airborne (else ends the flight), a
+// second one cuts (fault signal). SIGHUP (the terminal is gone): with a
+// transmitter the operator keeps control and the flight goes on; without one
+// nobody can type `land` or press Ctrl-C any more, so it lands.
+void FlightLoop::handle_signals(double now) {
+  if (!o_.poll_interrupt) return;
+  char d[160];
+  const int n = io::interrupt_count() > 0 ? io::interrupt_count() : (io::interrupted() ? 1 : 0);
+  if (n > signals_) {
+    signals_ = n;
+    if (n == 1 && airborne() && relax_) {
+      log_event(now, "signal %d received", io::interrupt_signal());
+      if (relaxation_landing() || stale_.active())
+        log_.event(now, "already landing: the landing goes on (a second signal cuts the motors)");
+      else
+        request_landing("signal received: landing (a second signal cuts the motors)");
+    } else {
+      std::snprintf(d, sizeof d, "signal %d received%s", io::interrupt_signal(), n > 1 ? " again" : "");
+      latch(Fault::Signal, now, d);
+    }
+  }
+  if (io::hangup_received() && !hangup_seen_) {
+    hangup_seen_ = true;
+    if (op_) {
+      log_.event(now, "SIGHUP (terminal gone): the transmitter keeps control, flight goes on");
+    } else {
+      log_.event(now, "SIGHUP (terminal gone)");
+      request_landing("SIGHUP: nobody can type commands any more: landing");
+    }
+  }
+}
+
+// Every pose passes the gate before the estimator; only a new, plausible pose is a measurement.
+bool FlightLoop::poll_pose(double now) {
+  PoseSample s;
+  if (pose_.poll(s)) {
+    const PoseRejection why = gate_.check(s, now);
+    if (why == PoseRejection::None) {
+      pose_sample_ = s;
+      have_pose_ = true;
+      last_pose_t_ = now;
+      est_.add(s, now);
+    } else if (!rejection_logged_[int(why)]) {
+      rejection_logged_[int(why)] = true;  // the first of each kind; all are counted
+      log_event(now, "pose rejected (%s): counted, not used (a pose not updated is stale)", to_string(why));
+    }
+  }
+  return have_pose_ && now - last_pose_t_ <= o_.stale_pose_s + 1e-9;
+}
+
+// Stale pose while armed: in the air the open-loop descent (flight/stale_pose_descent.hpp), latched;
+// on the ground (or with the descent disabled) throttle 0. A pose back during the descent: the
+// failsafe stays latched and the drone lands under control from where it is.
+void FlightLoop::pose_failsafe(double now, bool fresh) {
+  if (!arming_.armed()) return;
+  if (!fresh && !stale_.active()) {
+    char d[160];
+    std::snprintf(d, sizeof d, "no pose update for %.0f ms (limit %.0f ms)", 1e3 * (now - last_pose_t_),
+                  1e3 * o_.stale_pose_s);
+    if (!(o_.stale_pose.enabled && airborne() && af_.mass_kg)) {
+      latch(Fault::StalePose, now, d);
+      return;
+    }
+    const bool polyfit = o_.estimator.kind == EstimatorKind::PolynomialFit;
+    const StateEstimate& e = est_.estimate();
+    const Eigen::Vector3d v = polyfit ? e.velocity_m_s : pid_.velocity_estimate();
+    stale_.begin(now, pose_sample_.position_m, v, polyfit ? e.orientation : pose_sample_.orientation, z_armed_);
+    failsafe_ = "stale_pose";
+    log_event(now,
+              "FAILSAFE stale_pose: %s; descending open-loop at %.2f m/s from the last estimate (attitude held), "
+              "motors off %.1f s after the predicted touchdown (at most %.0f s); latched",
+              d, o_.stale_pose.descent_rate_m_s, o_.stale_pose.ground_hold_s, o_.stale_pose.max_descent_s);
+    return;
+  }
+  if (fresh && stale_.active()) {
+    stale_.end();
+    shaper_.reset(pose_sample_.position_m, pose_sample_.orientation);
+    if (relax_) {
+      relax_->land(pose_sample_.position_m, now, log_, "pose back during the stale-pose descent (failsafe latched)");
+    } else {
+      log_.event(now, "pose back during the stale-pose descent: no landing available, disarmed");
+      arming_.request_disarm();
+      done_ = true;
+    }
+  }
+}
+
+void FlightLoop::request_landing(const char* why) { landing_request_ = why; }
+
+void FlightLoop::apply_landing_request(double now) {
+  if (!landing_request_) return;
+  const char* why = landing_request_;
+  landing_request_ = nullptr;
+  if (relaxation_landing() || stale_.active()) return;
+  if (airborne() && relax_) {
+    landing_requested_ = true;
+    relax_->land(pose_sample_.position_m, now, log_, why);
+    return;
+  }
+  if (arming_.armed()) arming_.request_disarm();
+  done_ = true;
+  log_event(now, "%s; not airborne: disarmed, flight ended", why);
+}
+
+void FlightLoop::arming_step(double now, double dt, bool fresh) {
+  if (op_) {
+    operator_step(now, dt, fresh);
+  } else if ((arm_requested_ || (o_.auto_arm && !ever_armed_)) && arming_.state() == ArmState::Disarmed && !done_) {
+    if (arming_.request_arm(fresh)) arm_now(now);
+  }
+}
+
+// Radio operation (flight/operator/operator_logic.hpp): arming by the switch, with the checks of
+// operator_arming.hpp (the wrench set-point the drone would get is previewed while disarmed).
+void FlightLoop::operator_step(double now, double dt, bool fresh) {
+  ArmingChecks c;
+  c.fault_latched = arming_.fault() != Fault::None;
+  c.pose_fresh = fresh;
+  c.battery_V = hw_.motor.voltage_V;
+  c.min_battery_V = o_.min_battery_V;
+  if (!arming_.armed()) {
+    const Setpoint pv = op_->preview_setpoint();
+    const PoseTarget t{pv.position_m, pv.orientation, pv.velocity_m_s, pv.angular_velocity_rad_s,
+                       pv.acceleration_m_s2, pv.angular_acceleration_rad_s2};
+    pid_.preview(pose_sample_.position_m, pose_sample_.orientation, t, c.force_N, c.torque_Nm);
+  }
+  const OperatorStep st =
+      op_->step(now, dt, c, arming_.armed(), pose_sample_.position_m, pid_.velocity_estimate(), log_);
+  if (st.cut) latch(Fault::RadioLinkLost, now, st.why);
+  if (st.arm && arming_.state() == ArmState::Disarmed && !done_ && arming_.request_arm(fresh)) arm_now(now);
+  if (st.disarm && arming_.armed()) {
+    arming_.request_disarm();
+    log_.event(now, st.why);
+  }
+  if (st.end_flight) done_ = true;
+}
+
+void FlightLoop::arm_now(double now) {
+  t_armed_ = now;
+  if (t_first_armed_ < 0) t_first_armed_ = now;
+  z_armed_ = pose_sample_.position_m.z();
+  ever_armed_ = true;
+  pid_.reset();
+  shaper_.reset(pose_sample_.position_m, pose_sample_.orientation);  // set-points start where the drone is
+  stale_.reset();
+  ArmVector a(af_.arm_count());
+  for (int i = 0; i < af_.arm_count(); ++i) a[i] = hw_.arm_position_rad[i];
+  alloc_.reset(a);
+  detector_.on_armed(now);
+  log_.event(now, "armed");
+}
+
+// The set-point flown this tick: the source's (the operator's navigator or the set-point source), the
+// failure relaxation's (a relaxed orientation, or its landing), then the shaper's limits.
+Setpoint FlightLoop::flown_setpoint(double now, double dt) {
+  Setpoint sp = op_ ? op_->setpoint() : sp_.at(now - t_armed_);
+  if (relax_) {
+    const RelaxationStep st = relax_->step(sp, now, dt, pose_sample_.position_m, pid_.velocity_estimate(), log_);
+    if (st.disarm && arming_.armed()) {
+      arming_.request_disarm();
+      done_ = true;
+      log_.event(now, st.why);
+    }
+    sp = st.setpoint;
+  }
+  return shaper_.step(sp, dt);
+}
+
+// Pose PID (on the estimator's state, or the PID's own differencing), then the allocator.
+void FlightLoop::control(const Setpoint& sp, double now, double dt, FlightLogRow& row) {
+  const PoseTarget target{sp.position_m, sp.orientation, sp.velocity_m_s, sp.angular_velocity_rad_s,
+                          sp.acceleration_m_s2, sp.angular_acceleration_rad_s2};
+  const bool polyfit = o_.estimator.kind == EstimatorKind::PolynomialFit;
+  const StateEstimate& e = est_.estimate();
+  const double z_now = polyfit ? e.position_m.z() : pose_sample_.position_m.z();
+  pid_.set_integral_active(!o_.gate_integrals_by_height || z_now > z_armed_ + pid_.gains().integral_min_height_m);
+  if (polyfit)
+    pid_.update(e.position_m, e.orientation, e.velocity_m_s, e.angular_velocity_rad_s, target, dt);
+  else
+    pid_.update(pose_sample_.position_m, pose_sample_.orientation, target, dt);
+  if (pid_.wrench_limited() && !wrench_prev_) {
+    ++wrench_rejections_;
+    log_event(now, "wrench set-point beyond %.1f N / %.2f N m rejected: clamped to the limits",
+              pid_.gains().max_force_N, pid_.gains().max_torque_Nm);
+  }
+  wrench_prev_ = pid_.wrench_limited();
+  stale_.observe(pid_.force_world(), pid_.torque_world(), dt);
+  allocate(polyfit ? e.orientation : pose_sample_.orientation, pid_.force_world(), pid_.torque_world(), now, dt, row);
+}
+
+// No pose: the open-loop descent's wrench at the held attitude; its time is bounded.
+void FlightLoop::stale_pose_control(double now, double dt, FlightLogRow& row) {
+  Eigen::Vector3d F, M;
+  stale_.step(dt, F, M);
+  allocate(stale_.orientation(), F, M, now, dt, row);
+  if (stale_.expired(now) && arming_.armed()) {
+    stale_.end();
+    arming_.request_disarm();
+    done_ = true;
+    log_.event(now, "stale-pose descent over (predicted touchdown + hold, or its time limit): disarmed");
+  }
+}
+
+// While a detected failure's reaction runs, a wrench the remaining actuators cannot produce is answered
+// by the nearest one they can (AllocatorInput::degraded) instead of counting towards max_fail.
+void FlightLoop::allocate(const Eigen::Quaterniond& q, const Eigen::Vector3d& F, const Eigen::Vector3d& M, double now,
+                          double dt, FlightLogRow& row) {
+  force_cmd_ = F;
+  torque_cmd_ = M;
+  AllocatorInput in;
+  in.orientation = q;
+  in.force_world_N = F;
+  in.torque_world_Nm = M;
+  in.dt_s = dt;
+  in.degraded = detector_.detected_count() > 0;
+  const AllocatorOutput& out = alloc_.allocate(in);
+  row.allocator_status = std::uint8_t(out.status);
+  row.iterations = std::uint8_t(std::min(out.iterations, 255));
+  if (out.fault) {
+    char d[160];
+    std::snprintf(d, sizeof d, "allocator %s failed %d times in a row (max_fail)", alloc_.name(),
+                  out.consecutive_failures);
+    latch(Fault::AllocatorFault, now, d);
+    return;
+  }
+  for (int i = 0; i < af_.arm_count(); ++i) {
+    throttle_[i] = out.throttle[i];
+    arm_sp_[i] = out.arm_angle_rad[i];
+  }
+}
+
+// The set-point source's end: land when in the air, else disarm.
+void FlightLoop::end_of_setpoints(double now) {
+  if (op_ || !arming_.armed() || now - t_armed_ < sp_.duration_s() || relaxation_landing()) return;
+  if (airborne() && relax_) {
+    landing_requested_ = completed_ = true;
+    relax_->land(pose_sample_.position_m, now, log_, "set-points ended in the air");
+  } else {
+    arming_.request_disarm();
+    done_ = true;
+    completed_ = true;
+    log_.event(now, "trajectory complete; disarmed");
+  }
+}
+
+void FlightLoop::outputs_and_telemetry(double now) {
+  write_outputs(now);
+  if (arming_.fault() != Fault::I2cFailure) check_link(link_.read_state(hw_), now);
+}
+
+// Actuator failures: the allocator drops what the telemetry shows failed; the relaxation checks where
+// the degraded airframe can still hover.
+void FlightLoop::detect_failures(double now) {
+  const int known = detector_.detected_count();
+  if (!(arming_.armed() && arming_.fault() == Fault::None && detector_.update(now, throttle_, arm_sp_, hw_))) return;
+  alloc_.set_failures(detector_.failures());
+  if (relax_) relax_->on_failures(detector_.failures(), now, log_);
+  for (int k = known; k < detector_.detected_count(); ++k) {
+    const DetectedFailure& f = detector_.detected(k);
+    log_event(now, "FAILURE %s on arm %d detected (symptom since %.3f s); allocator reconfigured",
+              f.kind == FailureKind::MotorOut ? "motor out" : "arm jam", f.arm, f.onset_s);
+  }
+}
+
+void FlightLoop::battery_check(double now) {
+  if (arming_.fault() == Fault::I2cFailure) return;
+  // With a transmitter, a low battery while disarmed only blocks arming (operator_arming.hpp).
+  if (hw_.motor.voltage_V < o_.min_battery_V && (!op_ || arming_.armed())) {
+    if (low_battery_since_ < 0) low_battery_since_ = now;
+    if (now - low_battery_since_ >= o_.low_battery_hold_s - 1e-9) {
+      char d[160];
+      std::snprintf(d, sizeof d, "battery %.2f V below %.2f V", hw_.motor.voltage_V, o_.min_battery_V);
+      latch(Fault::LowBattery, now, d);
+    }
+  } else {
+    low_battery_since_ = -1;
+  }
+}
+
+// A raised watchdog flag is logged; watchdog_max_raises rises within watchdog_window_s latch the fault.
+void FlightLoop::watchdog_check(double now) {
+  if (arming_.fault() == Fault::I2cFailure) return;
+  const bool wd = hw_.any_watchdog();
+  if (wd && !watchdog_prev_) {
+    raise_t_[raise_head_] = now;
+    raise_head_ = (raise_head_ + 1) % kMaxRaises;
+    int recent = 0;
+    for (double t : raise_t_)
+      if (t > 0 && now - t <= o_.watchdog_window_s) ++recent;
+    char who[64] = "";
+    int used = std::snprintf(who, sizeof who, "%s", hw_.motor.watchdog ? "0x09 " : "");
+    for (int k = 0; k < hw::kMaxArmControllers; ++k)
+      if (hw_.arm_watchdog[k] && used >= 0 && used < int(sizeof who))
+        used += std::snprintf(who + used, sizeof who - std::size_t(used), "arm%d ", k);
+    char d[160];
+    std::snprintf(d, sizeof d, "watchdog flag raised (%s), %d time(s) in %.1f s", who, recent, o_.watchdog_window_s);
+    if (recent >= o_.watchdog_max_raises)
+      latch(Fault::Watchdog, now, d);
+    else
+      log_.event(now, d);
+  }
+  watchdog_prev_ = wd;
+}
+
+// The tick's row: pose, flown set-point, the wrench sent to the allocator, outputs, telemetry, errors.
+// While no pose arrives (the stale-pose descent) the pose columns are the dead-reckoned prediction and
+// the error columns 0: there is nothing to measure them with.
+void FlightLoop::log_row(FlightLogRow& row, const Setpoint& sp, bool open_loop, double now,
+                         const std::chrono::steady_clock::time_point& wall0) {
+  row.t_s = now;
+  row.state = std::uint8_t(arming_.state());
+  // Without a pose (the stale-pose descent) the pose columns hold the dead-reckoned prediction.
+  const Eigen::Vector3d& p = open_loop ? stale_.predicted_position() : pose_sample_.position_m;
+  const Eigen::Quaterniond& q = open_loop ? stale_.orientation() : pose_sample_.orientation;
+  const bool armed = arming_.armed();
+  for (int k = 0; k < 3; ++k) {
+    row.position_m[k] = float(p[k]);
+    row.setpoint_position_m[k] = float(sp.position_m[k]);
+    row.force_world_N[k] = float(armed ? force_cmd_[k] : pid_.force_world()[k]);
+    row.torque_world_Nm[k] = float(armed ? torque_cmd_[k] : pid_.torque_world()[k]);
+  }
+  row.orientation_wxyz = {float(q.w()), float(q.x()), float(q.y()), float(q.z())};
+  row.setpoint_orientation_wxyz = {float(sp.orientation.w()), float(sp.orientation.x()), float(sp.orientation.y()),
+                                   float(sp.orientation.z())};
+  float vert = 0;
+  for (int i = 0; i < af_.arm_count(); ++i) {
+    row.throttle[i] = float(hw::safe_throttle(throttle_[i]));
+    row.arm_setpoint_rad[i] = float(arm_sp_[i]);
+    row.arm_angle_rad[i] = float(hw_.arm_position_rad[i]);
+    row.current_A[i] = float(hw_.motor.current_A[i]);
+    row.rpm[i] = float(hw_.motor.rpm[i]);
+    if (af_.arms[i].kind == ArmKind::Rotating)
+      vert = std::max(vert, float(std::abs((q * af_.arms[i].rotation_axis).z())));
+  }
+  row.max_axis_vertical = vert;
+  row.radio_link = op_ ? std::uint8_t(radio_link_state(op_->input(), now)) : std::uint8_t(0);
+  row.radio_link_quality_pct = op_ ? std::int16_t(op_->input().link_quality_pct()) : std::int16_t(-1);
+  row.voltage_V = float(hw_.motor.voltage_V);
+  row.position_error_mm = open_loop ? 0.0f : float(1e3 * (sp.position_m - p).norm());
+  row.orientation_error_deg =
+      open_loop ? 0.0f : float(rotation_vector(sp.orientation * q.conjugate()).norm() * 180.0 / M_PI);
+  row.compute_us =
+      float(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall0).count());
+  if (observer_) {
+    observer_->on_tick(FlightTick{row, arming_.fault(), log_, row.radio_link});
+    // The logged compute time includes the observer (telemetry), so bench fly measures its cost.
+    row.compute_us =
+        float(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall0).count());
+  }
+  log_.append(row);
+}
+
+bool FlightLoop::keep_going(double now) const {
+  if (done_) return false;
+  return !(arming_.fault() != Fault::None && now - t_fault_ >= fault_linger_s - 1e-9);
+}
+
+// ---- the rest ----
+
+void FlightLoop::log_event(double now, const char* fmt, ...) {
+  char line[FlightLog::kEventChars];
+  va_list ap;
+  va_start(ap, fmt);
+  std::vsnprintf(line, sizeof line, fmt, ap);
+  va_end(ap);
+  log_.event(now, line);
+}
 
 void FlightLoop::latch(Fault f, double now, const char* detail) {
   if (!arming_.latch(f)) return;
   t_fault_ = now;
-  char line[FlightLog::kEventChars];
-  std::snprintf(line, sizeof line, "FAULT %s: %s; throttle 0 sent, fault latched", to_string(f), detail);
-  log_.event(now, line);
+  log_event(now, "FAULT %s: %s; throttle 0 sent, fault latched", to_string(f), detail);
   cut(now);
 }
 
@@ -60,26 +468,13 @@ bool FlightLoop::start(double now) {
   return arming_.fault() == Fault::None;
 }
 
-void FlightLoop::arm_now(double now) {
-  t_armed_ = now;
-  if (t_first_armed_ < 0) t_first_armed_ = now;
-  z_armed_ = pose_sample_.position_m.z();
-  ever_armed_ = true;
-  pid_.reset();
-  shaper_.reset(pose_sample_.position_m, pose_sample_.orientation);  // set-points start where the drone is
-  ArmVector a(af_.arm_count());
-  for (int i = 0; i < af_.arm_count(); ++i) a[i] = hw_.arm_position_rad[i];
-  alloc_.reset(a);
-  detector_.on_armed(now);
-  log_.event(now, "armed");
-}
-
 void FlightLoop::request_arm() { arm_requested_ = true; }
 
 void FlightLoop::request_disarm() {
   arm_requested_ = false;
   if (arming_.armed()) {
     arming_.request_disarm();
+    stale_.end();
     log_.event(last_tick_t_, "disarmed on command");
   }
 }
@@ -100,249 +495,6 @@ bool FlightLoop::airborne() const {
   return arming_.armed() && pose_sample_.position_m.z() > z_armed_ + o_.safe_disarm_height_m;
 }
 
-void FlightLoop::request_landing(const char* why) { landing_request_ = why; }
-
-void FlightLoop::apply_landing_request(double now) {
-  if (!landing_request_) return;
-  const char* why = landing_request_;
-  landing_request_ = nullptr;
-  if (relaxation_landing()) return;
-  if (airborne() && relax_) {
-    landing_requested_ = true;
-    relax_->land(pose_sample_.position_m, now, log_, why);
-    return;
-  }
-  char d[160];
-  std::snprintf(d, sizeof d, "%s; not airborne: disarmed, flight ended", why);
-  if (arming_.armed()) arming_.request_disarm();
-  done_ = true;
-  log_.event(now, d);
-}
-
-// SIGINT/SIGTERM: the first one lands when airborne (else ends the flight), a
-// second one cuts (fault signal). SIGHUP (the terminal is gone): with a
-// transmitter the operator keeps control and the flight goes on; without one
-// nobody can type `land` or press Ctrl-C any more, so it lands.
-void FlightLoop::handle_signals(double now) {
-  if (!o_.poll_interrupt) return;
-  char d[160];
-  const int n = io::interrupt_count() > 0 ? io::interrupt_count() : (io::interrupted() ? 1 : 0);
-  if (n > signals_) {
-    signals_ = n;
-    if (n == 1 && airborne() && relax_) {
-      std::snprintf(d, sizeof d, "signal %d received", io::interrupt_signal());
-      log_.event(now, d);
-      if (relaxation_landing())
-        log_.event(now, "already landing: the landing goes on (a second signal cuts the motors)");
-      else
-        request_landing("signal received: landing (a second signal cuts the motors)");
-    } else {
-      std::snprintf(d, sizeof d, "signal %d received%s", io::interrupt_signal(), n > 1 ? " again" : "");
-      latch(Fault::Signal, now, d);
-    }
-  }
-  if (io::hangup_received() && !hangup_seen_) {
-    hangup_seen_ = true;
-    if (op_) {
-      log_.event(now, "SIGHUP (terminal gone): the transmitter keeps control, flight goes on");
-    } else {
-      log_.event(now, "SIGHUP (terminal gone)");
-      request_landing("SIGHUP: nobody can type commands any more: landing");
-    }
-  }
-}
-
-bool FlightLoop::tick(double now) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  double dt = now - last_tick_t_;
-  if (!(dt > 0) || dt > 10.0 / o_.rate_hz) dt = 1.0 / o_.rate_hz;
-  last_tick_t_ = now;
-  char d[160];
-
-  handle_signals(now);
-
-  // Pose.
-  PoseSample s;
-  if (pose_.poll(s)) {
-    const PoseRejection why = gate_.check(s, now);
-    if (why == PoseRejection::None) {
-      pose_sample_ = s;
-      have_pose_ = true;
-      last_pose_t_ = now;
-      est_.add(s, now);  // only a new, plausible pose is a measurement
-    } else if (!rejection_logged_[int(why)]) {
-      rejection_logged_[int(why)] = true;  // the first of each kind; all are counted
-      std::snprintf(d, sizeof d, "pose rejected (%s): counted, not used (a pose not updated is stale)", to_string(why));
-      log_.event(now, d);
-    }
-  }
-  const bool fresh = have_pose_ && now - last_pose_t_ <= o_.stale_pose_s + 1e-9;
-  if (arming_.armed() && !fresh) {
-    std::snprintf(d, sizeof d, "no pose update for %.0f ms (limit %.0f ms)", 1e3 * (now - last_pose_t_),
-                  1e3 * o_.stale_pose_s);
-    latch(Fault::StalePose, now, d);
-  }
-
-  apply_landing_request(now);
-
-  // Arming.
-  if (op_) {
-    operator_tick(now, dt, fresh);
-  } else if ((arm_requested_ || (o_.auto_arm && !ever_armed_)) && arming_.state() == ArmState::Disarmed && !done_) {
-    if (arming_.request_arm(fresh)) arm_now(now);
-  }
-
-  // Control.
-  Setpoint sp;
-  FlightLogRow row;
-  if (arming_.armed()) {
-    const double tt = now - t_armed_;
-    sp = op_ ? operator_setpoint() : sp_.at(tt);
-    if (relax_) sp = relaxed_setpoint(sp, now, dt);
-    sp = shaper_.step(sp, dt);
-    PoseTarget target{sp.position_m, sp.orientation, sp.velocity_m_s, sp.angular_velocity_rad_s,
-                      sp.acceleration_m_s2, sp.angular_acceleration_rad_s2};
-    const bool polyfit = o_.estimator.kind == EstimatorKind::PolynomialFit;
-    const StateEstimate& e = est_.estimate();
-    const double z_now = polyfit ? e.position_m.z() : pose_sample_.position_m.z();
-    pid_.set_integral_active(!o_.gate_integrals_by_height ||
-                             z_now > z_armed_ + pid_.gains().integral_min_height_m);
-    if (polyfit)
-      pid_.update(e.position_m, e.orientation, e.velocity_m_s, e.angular_velocity_rad_s, target, dt);
-    else
-      pid_.update(pose_sample_.position_m, pose_sample_.orientation, target, dt);
-    if (pid_.wrench_limited() && !wrench_prev_) {
-      ++wrench_rejections_;
-      std::snprintf(d, sizeof d, "wrench set-point beyond %.1f N / %.2f N m rejected: clamped to the limits",
-                    pid_.gains().max_force_N, pid_.gains().max_torque_Nm);
-      log_.event(now, d);
-    }
-    wrench_prev_ = pid_.wrench_limited();
-    AllocatorInput in;
-    in.orientation = polyfit ? e.orientation : pose_sample_.orientation;
-    in.force_world_N = pid_.force_world();
-    in.torque_world_Nm = pid_.torque_world();
-    in.dt_s = dt;
-    const AllocatorOutput& out = alloc_.allocate(in);
-    row.allocator_status = std::uint8_t(out.status);
-    row.iterations = std::uint8_t(std::min(out.iterations, 255));
-    if (out.fault) {
-      std::snprintf(d, sizeof d, "allocator %s failed %d times in a row (max_fail)", alloc_.name(),
-                    out.consecutive_failures);
-      latch(Fault::AllocatorFault, now, d);
-    } else {
-      for (int i = 0; i < af_.arm_count(); ++i) {
-        throttle_[i] = out.throttle[i];
-        arm_sp_[i] = out.arm_angle_rad[i];
-      }
-    }
-    if (!op_ && tt >= sp_.duration_s() && !relaxation_landing()) {
-      if (airborne() && relax_) {
-        landing_requested_ = completed_ = true;
-        relax_->land(pose_sample_.position_m, now, log_, "set-points ended in the air");
-      } else {
-        arming_.request_disarm();
-        done_ = true;
-        completed_ = true;
-        log_.event(now, "trajectory complete; disarmed");
-      }
-    }
-  }
-
-  // Hardware: outputs, then telemetry.
-  write_outputs(now);
-  if (arming_.fault() != Fault::I2cFailure) check_link(link_.read_state(hw_), now);
-
-  // Actuator failures: the allocator drops what the telemetry shows failed.
-  const int known_failures = detector_.detected_count();
-  if (arming_.armed() && arming_.fault() == Fault::None && detector_.update(now, throttle_, arm_sp_, hw_)) {
-    alloc_.set_failures(detector_.failures());
-    if (relax_) relax_->on_failures(detector_.failures(), now, log_);
-    for (int k = known_failures; k < detector_.detected_count(); ++k) {
-      const DetectedFailure& f = detector_.detected(k);
-      std::snprintf(d, sizeof d, "FAILURE %s on arm %d detected (symptom since %.3f s); allocator reconfigured",
-                    f.kind == FailureKind::MotorOut ? "motor out" : "arm jam", f.arm, f.onset_s);
-      log_.event(now, d);
-    }
-  }
-
-  // Battery and watchdog.
-  if (arming_.fault() != Fault::I2cFailure) {
-    // With a transmitter, a low battery while disarmed only blocks arming (operator_arming.hpp).
-    if (hw_.motor.voltage_V < o_.min_battery_V && (!op_ || arming_.armed())) {
-      if (low_battery_since_ < 0) low_battery_since_ = now;
-      if (now - low_battery_since_ >= o_.low_battery_hold_s - 1e-9) {
-        std::snprintf(d, sizeof d, "battery %.2f V below %.2f V", hw_.motor.voltage_V, o_.min_battery_V);
-        latch(Fault::LowBattery, now, d);
-      }
-    } else {
-      low_battery_since_ = -1;
-    }
-    const bool wd = hw_.any_watchdog();
-    if (wd && !watchdog_prev_) {
-      raise_t_[raise_head_] = now;
-      raise_head_ = (raise_head_ + 1) % kMaxRaises;
-      int recent = 0;
-      for (double t : raise_t_)
-        if (t > 0 && now - t <= o_.watchdog_window_s) ++recent;
-      char who[64] = "";
-      int used = std::snprintf(who, sizeof who, "%s", hw_.motor.watchdog ? "0x09 " : "");
-      for (int k = 0; k < hw::kMaxArmControllers; ++k)
-        if (hw_.arm_watchdog[k] && used >= 0 && used < int(sizeof who))
-          used += std::snprintf(who + used, sizeof who - std::size_t(used), "arm%d ", k);
-      std::snprintf(d, sizeof d, "watchdog flag raised (%s), %d time(s) in %.1f s", who, recent,
-                    o_.watchdog_window_s);
-      if (recent >= o_.watchdog_max_raises)
-        latch(Fault::Watchdog, now, d);
-      else
-        log_.event(now, d);
-    }
-    watchdog_prev_ = wd;
-  }
-
-  // Log row.
-  row.t_s = now;
-  row.state = std::uint8_t(arming_.state());
-  const Eigen::Vector3d& p = pose_sample_.position_m;
-  const Eigen::Quaterniond& q = pose_sample_.orientation;
-  for (int k = 0; k < 3; ++k) {
-    row.position_m[k] = float(p[k]);
-    row.setpoint_position_m[k] = float(sp.position_m[k]);
-    row.force_world_N[k] = float(pid_.force_world()[k]);
-    row.torque_world_Nm[k] = float(pid_.torque_world()[k]);
-  }
-  row.orientation_wxyz = {float(q.w()), float(q.x()), float(q.y()), float(q.z())};
-  row.setpoint_orientation_wxyz = {float(sp.orientation.w()), float(sp.orientation.x()), float(sp.orientation.y()),
-                                   float(sp.orientation.z())};
-  float vert = 0;
-  for (int i = 0; i < af_.arm_count(); ++i) {
-    row.throttle[i] = float(hw::safe_throttle(throttle_[i]));
-    row.arm_setpoint_rad[i] = float(arm_sp_[i]);
-    row.arm_angle_rad[i] = float(hw_.arm_position_rad[i]);
-    row.current_A[i] = float(hw_.motor.current_A[i]);
-    row.rpm[i] = float(hw_.motor.rpm[i]);
-    if (af_.arms[i].kind == ArmKind::Rotating)
-      vert = std::max(vert, float(std::abs((q * af_.arms[i].rotation_axis).z())));
-  }
-  row.max_axis_vertical = vert;
-  row.radio_link = op_ ? std::uint8_t(radio_link_state(op_->input(), now)) : std::uint8_t(0);
-  row.radio_link_quality_pct = op_ ? std::int16_t(op_->input().link_quality_pct()) : std::int16_t(-1);
-  row.voltage_V = float(hw_.motor.voltage_V);
-  row.position_error_mm = float(1e3 * (sp.position_m - p).norm());
-  row.orientation_error_deg = float(rotation_vector(sp.orientation * q.conjugate()).norm() * 180.0 / M_PI);
-  row.compute_us =
-      float(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall0).count());
-  if (observer_) {
-    observer_->on_tick(FlightTick{row, arming_.fault(), log_, row.radio_link});
-    // The logged compute time includes the observer (telemetry), so bench fly measures its cost.
-    row.compute_us =
-        float(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall0).count());
-  }
-  log_.append(row);
-
-  if (done_) return false;
-  if (arming_.fault() != Fault::None && now - t_fault_ >= fault_linger_s - 1e-9) return false;
-  return true;
-}
+bool FlightLoop::relaxation_landing() const { return relax_ && relax_->landing(); }
 
 }  // namespace momav

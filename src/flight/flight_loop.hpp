@@ -3,14 +3,27 @@
 // -> allocator -> hardware (throttles and arm set-points out, telemetry in),
 // with the arming state machine and the failsafes. Time is passed in (the
 // simulator's clock or the steady clock), so the same code flies the model
-// and the drone. tick() does not allocate.
+// and the drone. tick() does not allocate. Its steps, in order, each a
+// member function of flight_loop.cpp: signals, pose, pose failsafe, landing
+// request, arming (or the operator's), set-point (source -> failure
+// relaxation -> shaper), control (PID -> allocator, or the stale-pose
+// descent), outputs and telemetry, failure detection, battery and watchdog,
+// log row.
 //
-// Failsafes (each latches a Fault, sends throttle 0 at once and on every
-// later tick, and prints one log line):
-//   I2C write/read failure or short transfer; stale pose (no update for
-//   stale_pose_s while armed); allocator fault (max_fail); a controller's
-//   watchdog flag raised watchdog_max_raises times within watchdog_window_s;
-//   battery below min_battery_V for low_battery_hold_s; SIGINT/SIGTERM.
+// Failsafes that cut (each latches a Fault, sends throttle 0 at once and on
+// every later tick, and prints one log line):
+//   I2C write/read failure or short transfer; stale pose while not airborne;
+//   allocator fault (max_fail; while a detected failure's reaction runs, an
+//   unproducible wrench is answered best-effort and does not count, so only
+//   non-finite solves can reach it); a controller's watchdog flag raised
+//   watchdog_max_raises times within watchdog_window_s; battery below
+//   min_battery_V for low_battery_hold_s; SIGINT/SIGTERM.
+// Failsafes that land (latched, logged, failsafe() names them):
+//   stale pose in the air (no pose update for stale_pose_s while airborne): the
+//   open-loop descent of flight/stale_pose_descent.hpp, then disarm; a pose
+//   back during it lands under control (the relaxation's landing).
+#include <chrono>
+
 #include "core/airframe.hpp"
 #include "flight/allocation/allocator.hpp"
 #include "flight/arming_state.hpp"
@@ -21,6 +34,7 @@
 #include "flight/pose_input/pose_source.hpp"
 #include "flight/setpoint_shaper.hpp"
 #include "flight/setpoint_source.hpp"
+#include "flight/stale_pose_descent.hpp"
 #include "flight/tick_observer.hpp"
 #include "flight/pose_input/state_estimator.hpp"
 #include "hardware/momav_link.hpp"
@@ -52,6 +66,8 @@ struct FlightLoopOptions {
   PoseGateOptions pose_gate;
   // Every set-point passes this shaper before the pose controller (flight/setpoint_shaper.hpp).
   SetpointShaperConfig shaper;
+  // The stale-pose failsafe's descent in the air (flight/stale_pose_descent.hpp).
+  StalePoseConfig stale_pose;
 };
 
 class OperatorLogic;
@@ -102,6 +118,9 @@ class FlightLoop {
   int wrench_rejections() const { return wrench_rejections_; }
   const FailureDetector& failure_detector() const { return detector_; }
   const SetpointShaper& setpoint_shaper() const { return shaper_; }
+  // A failsafe that lands instead of cutting ("stale_pose"), latched; nullptr: none.
+  const char* failsafe() const { return failsafe_; }
+  bool stale_pose_descent() const { return stale_.active(); }
   // Poses rejected before the estimator (non-finite, outside the volume, not advancing, a jump).
   const PoseRejectionCounts& pose_rejections() const { return gate_.counts(); }
   // After a detected failure: relax the orientation set-point or land
@@ -111,18 +130,36 @@ class FlightLoop {
   double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
 
  private:
+  // The steps of tick(), in order.
+  double tick_period(double now);
+  void handle_signals(double now);
+  bool poll_pose(double now);                  // true: the pose is fresh
+  void pose_failsafe(double now, bool fresh);  // stale pose: descend (in the air) or cut
+  void apply_landing_request(double now);
+  void arming_step(double now, double dt, bool fresh);
+  void operator_step(double now, double dt, bool fresh);
+  Setpoint flown_setpoint(double now, double dt);  // source -> failure relaxation -> shaper
+  void control(const Setpoint& sp, double now, double dt, FlightLogRow& row);
+  void stale_pose_control(double now, double dt, FlightLogRow& row);
+  void allocate(const Eigen::Quaterniond& q, const Eigen::Vector3d& F, const Eigen::Vector3d& M, double now,
+                double dt, FlightLogRow& row);
+  void end_of_setpoints(double now);
+  void outputs_and_telemetry(double now);
+  void detect_failures(double now);
+  void battery_check(double now);
+  void watchdog_check(double now);
+  void log_row(FlightLogRow& row, const Setpoint& sp, bool open_loop, double now,
+               const std::chrono::steady_clock::time_point& wall0);
+  bool keep_going(double now) const;
+
   void latch(Fault f, double now, const char* detail);
   void check_link(const hw::LinkError& e, double now);
   void write_outputs(double now);
   void cut(double now);
   void arm_now(double now);
-  void handle_signals(double now);
-  void apply_landing_request(double now);
   bool airborne() const;
-  void operator_tick(double now, double dt, bool pose_fresh);  // flight_loop_operator.cpp
-  Setpoint operator_setpoint() const;
-  Setpoint relaxed_setpoint(const Setpoint& sp, double now, double dt);  // flight_loop_relaxation.cpp
   bool relaxation_landing() const;
+  void log_event(double now, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
 
   const Airframe& af_;
   Allocator& alloc_;
@@ -163,6 +200,9 @@ class FlightLoop {
   SetpointShaper shaper_;
   bool rejection_logged_[8] = {};
   bool hangup_seen_ = false;
+  StalePoseDescent stale_;
+  const char* failsafe_ = nullptr;
+  Eigen::Vector3d force_cmd_ = Eigen::Vector3d::Zero(), torque_cmd_ = Eigen::Vector3d::Zero();  // to the allocator
 };
 
 }  // namespace momav

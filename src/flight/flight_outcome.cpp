@@ -21,6 +21,7 @@ FlightOutcome observe(const FlightLog& log, const FlightLoop& loop, const Operat
     if (op->failsafe()) r.failsafe = op->failsafe();
   }
   if (!r.failsafe && loop.fault() != Fault::None) r.failsafe = to_string(loop.fault());
+  if (!r.failsafe && loop.failsafe()) r.failsafe = loop.failsafe();  // a failsafe that landed (stale_pose)
   r.wrench_rejections = loop.wrench_rejections();
   r.completed = loop.completed();
   r.interrupted = loop.signals() > 0 || loop.fault() == Fault::Signal;

@@ -20,6 +20,7 @@ StalePoseConfig parse_stale_pose_section(const YAML::Node& s, const std::string&
   const std::pair<const char*, double*> keys[] = {{"descent_rate_m_s", &c.descent_rate_m_s},
                                                   {"max_acceleration_m_s2", &c.max_acceleration_m_s2},
                                                   {"ground_hold_s", &c.ground_hold_s},
+                                                  {"ground_press_m_s2", &c.ground_press_m_s2},
                                                   {"max_descent_s", &c.max_descent_s},
                                                   {"trim_time_constant_s", &c.trim_time_constant_s}};
   for (const auto& kv : s) {
@@ -82,14 +83,23 @@ void StalePoseDescent::begin(double now, const Eigen::Vector3d& p, const Eigen::
 }
 
 void StalePoseDescent::step(double dt, Eigen::Vector3d& F, Eigen::Vector3d& M) {
-  const Eigen::Vector3d goal(0, 0, -c_.descent_rate_m_s);
-  Eigen::Vector3d a = (goal - v_) / dt;
-  const double n = a.norm(), amax = c_.max_acceleration_m_s2;
-  if (n > amax) a *= amax / n;
-  v_ += a * dt;
-  p_ += v_ * dt;
   t_ += dt;
-  if (touchdown_t_ < 0 && p_.z() <= ground_z_) touchdown_t_ = t_;
+  Eigen::Vector3d a;
+  if (touchdown_t_ < 0) {
+    const Eigen::Vector3d goal(0, 0, -c_.descent_rate_m_s);
+    a = (goal - v_) / dt;
+    const double n = a.norm(), amax = c_.max_acceleration_m_s2;
+    if (n > amax) a *= amax / n;
+    v_ += a * dt;
+    p_ += v_ * dt;
+    if (p_.z() <= ground_z_) {
+      touchdown_t_ = t_;
+      p_.z() = ground_z_;
+      v_.setZero();
+    }
+  } else {
+    a = Eigen::Vector3d(0, 0, -c_.ground_press_m_s2);  // predicted on the ground: press, do not float
+  }
   F = F_trim_ + m_ * a;
   M = M_trim_;
 }

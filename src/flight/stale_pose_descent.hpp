@@ -14,9 +14,18 @@
 //    trim plus m a, a the acceleration that brings the predicted velocity to
 //    (0, 0, -descent_rate_m_s) within max_acceleration_m_s2 (the horizontal
 //    motion braked, then a steady descent on the trim);
-//  * the motors stop (disarm) ground_hold_s after the predicted touchdown
-//    (the predicted height back at the arming height), and at the latest
-//    max_descent_s after the loss.
+//  * from the predicted touchdown (the predicted height back at the arming
+//    height) the force is the trim less m ground_press_m_s2: a drone on its
+//    legs stays pressed on the ground instead of floating up on the legs'
+//    rebound with a weight-balancing thrust, and one still in the air (a
+//    descent slower than predicted) goes on down gently;
+//  * the motors stop (disarm) ground_hold_s after the predicted touchdown, and
+//    at the latest max_descent_s after the loss.
+// Open-loop errors: the trim holds the drone's weight exactly, so only the
+// braking's velocity change can be off (thrust model error: a motor whose
+// thrust grows faster than linearly with the throttle makes the descent
+// faster, e.g. the fitted T-Motor at about 1.8 x the commanded change); the
+// slow default rate keeps even that below the outcome's 0.5 m/s.
 // A pose that comes back fresh during the descent does not resume the flight
 // (the failsafe is latched, as PX4's): the flight loop lands under control
 // from where the drone is (flight/setpoint_relaxation.hpp's landing).
@@ -35,9 +44,10 @@ struct AirframeFile;
 
 struct StalePoseConfig {
   bool enabled = true;                // false: throttle 0 at once (the old reaction)
-  double descent_rate_m_s = 0.3;      // as the landings
+  double descent_rate_m_s = 0.2;
   double max_acceleration_m_s2 = 0.5;
-  double ground_hold_s = 1.0;
+  double ground_press_m_s2 = 0.3;
+  double ground_hold_s = 2.0;
   double max_descent_s = 10.0;
   double trim_time_constant_s = 0.5;
 };

@@ -37,6 +37,7 @@ VehicleStack::VehicleStack(const FlyableAirframe& af, const hw::HardwareConfig& 
   FlightLoopOptions lo = o.loop;
   lo.failure_detection = hardware.failure_detection;
   lo.shaper = setpoint_shaper_config(af_.file);
+  lo.stale_pose = stale_pose_config(af_.file);
   loop_ = std::make_unique<FlightLoop>(a, *alloc_, *pid_, link, pose, setpoints, log, lo);
   if (o.radio) {
     op_ = std::make_unique<OperatorLogic>(*o.remote, *o.radio);

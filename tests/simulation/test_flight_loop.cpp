@@ -203,6 +203,10 @@ TEST(FlightFailsafe, JumpBeyondTheMotorsIsLimitedNotAFault) {
     const auto at = text.find("pose_controller:\n");
     ASSERT_NE(at, std::string::npos);
     text.insert(at + 17, "  max_force_N: 1.0e6\n  max_torque_Nm: 1.0e6\n");
+    // And the set-point shaper, which would turn the jump into a move within the navigation limits.
+    const auto fl = text.find("\nflight:\n");
+    ASSERT_NE(fl, std::string::npos);
+    text.insert(fl + 9, "  setpoint_shaper: {enabled: false}\n");
     opt.airframe = test::temp_dir("jump") + "/momav_unlimited.yaml";
     std::ofstream(opt.airframe) << text;
   }

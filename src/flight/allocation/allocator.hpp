@@ -30,6 +30,10 @@ struct AllocatorInput {
   Eigen::Vector3d force_world_N = Eigen::Vector3d::Zero();          // F
   Eigen::Vector3d torque_world_Nm = Eigen::Vector3d::Zero();        // M (about the body origin)
   double dt_s = 0.004;  // measured period of the control loop (arm velocity = da / dt)
+  // A detected failure's reaction is running (the flight loop sets it): a wrench the remaining
+  // actuators cannot produce is answered by the nearest producible one (flight/allocation/wrench_limiter.hpp)
+  // and does not count towards max_fail, so the reaction (relaxing the orientation, landing) can run.
+  bool degraded = false;
 };
 
 enum class AllocatorStatus {
@@ -63,6 +67,7 @@ struct AllocatorStats {
   long faults = 0;          // times max_fail was reached
   long limited = 0;         // set-points brought back inside what the motors produce
   long cone_projected = 0;  // ... of which the force was outside the force cone
+  long unproducible = 0;    // ... of which even hover was out of reach (scaled towards zero)
   long arm_steps_bounded = 0;  // solves whose arm set-points were held to the arm's reach in one tick
 };
 

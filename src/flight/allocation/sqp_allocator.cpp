@@ -205,13 +205,17 @@ const AllocatorOutput& SqpAllocator::allocate(const AllocatorInput& in) {
     ++stats_.nonfinite;
     out_.hit_max_iter = false;
   }
-  if (unproducible) ok = false;
+  // Unproducible: the limited wrench is the best the motors can do; it is a failure unless a failure's
+  // reaction is running (in.degraded), when the best effort is the answer.
+  const bool failed_wrench = unproducible && !in.degraded;
+  if (failed_wrench) ok = false;
+  if (unproducible) ++stats_.unproducible;
   out_.iterations = iterations;
   if (ok) {
     consecutive_failures_ = 0;
     out_.status = AllocatorStatus::Converged;
   } else {
-    fall_back(t, dt, input_ok, unproducible);
+    fall_back(t, dt, input_ok, failed_wrench);
   }
   if (input_ok && !fault_) bound_arm_steps(t, dt);
   return publish(t, dt, input_ok);

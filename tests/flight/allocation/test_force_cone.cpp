@@ -68,7 +68,9 @@ TEST(ForceCone, ProjectionIsTheNearestPointOfTheSetForAnyUp) {
       const Eigen::Vector3d Q = z * up + r * (std::cos(phi) * e1 + std::sin(phi) * e2);
       ASSERT_GE((F - Q).norm(), d - 1e-9) << trial;
     }
-    if (in_cone(F, up, c, 0)) EXPECT_EQ(P, F);
+    if (in_cone(F, up, c, 0)) {
+      EXPECT_EQ(P, F);
+    }
   }
 }
 
