@@ -50,6 +50,13 @@ allocator:
   tol_O: 1.0e-3
   max_iter: 16
   max_fail: 4
+  # Safety bounds (docs/flight.md): the world force stays in a cone around up, half-angle = the smallest
+  # angle between body z and an arm axis (54.7 deg) less the margin; arm set-points move per tick by at
+  # most the arm actuator's fitted rate limit x dt plus the margin (its lead at full speed, v_max / K).
+  force_cone_margin_deg: 10
+  force_cone_min_lift: 0
+  arm_max_speed_rad_s: 14.56
+  arm_step_margin_rad: 0.2
 # Pose controller of the flight software (PID gains).
 pose_controller:
   acceleration_feedforward: true   # m a and J a + w x J w of the set-point (docs/flight.md)
@@ -73,6 +80,20 @@ ground_contact:
 # commanded orientation without a hover allocation (src/flight/setpoint_relaxation.hpp,
 # docs/faults.md): relax the orientation set-point towards a feasible one, or land.
 flight:
+  # Every set-point passes this shaper (src/flight/setpoint_shaper.hpp): the navigation limits of the
+  # reference (operator-interface.md), per position axis and for the rotation.
+  setpoint_shaper:
+    max_velocity_m_s: 1.0
+    max_acceleration_m_s2: 0.5
+    max_angular_velocity_rad_s: 1.571
+    max_angular_acceleration_rad_s2: 0.785
+  # No pose in the air: open-loop descent on the last trim, then disarm (src/flight/stale_pose_descent.hpp).
+  stale_pose:
+    descent_rate_m_s: 0.2
+    max_acceleration_m_s2: 0.5
+    ground_press_m_s2: 0.3
+    ground_hold_s: 2.0
+    max_descent_s: 10
   setpoint_relaxation:
     thrust_reserve: 0.15     # hover must fit in 85 % of each motor's max thrust (rest: control)
     max_rate_rad_s: 0.5      # the relaxed orientation set-point turns at most this fast
