@@ -9,45 +9,20 @@
 #include "core/airframe_file.hpp"
 #include "core/rotation.hpp"
 #include "flight/pose_controller.hpp"
-#include "io/errors.hpp"
-#include "io/yaml_keys.hpp"
+#include "flight/flight_section.hpp"
 
 namespace momav {
 
 SetpointShaperConfig parse_setpoint_shaper_section(const YAML::Node& s, const std::string& file) {
   SetpointShaperConfig c;
-  if (!s || s.IsNull()) return c;
-  const std::string where = "flight.setpoint_shaper";
-  if (!s.IsMap()) throw InputError(file, where, "expected a mapping");
-  const std::pair<const char*, double*> keys[] = {
-      {"max_velocity_m_s", &c.max_velocity_m_s},
-      {"max_acceleration_m_s2", &c.max_acceleration_m_s2},
-      {"max_angular_velocity_rad_s", &c.max_angular_velocity_rad_s},
-      {"max_angular_acceleration_rad_s2", &c.max_angular_acceleration_rad_s2},
-      {"gain_1_s", &c.gain_1_s},
-      {"capture_m", &c.capture_m},
-      {"capture_rad", &c.capture_rad}};
-  for (const auto& kv : s) {
-    const std::string key = io::yaml_key(kv.first, file, where);
-    const std::string field = where + "." + key;
-    try {
-      if (key == "enabled") {
-        c.enabled = kv.second.as<bool>();
-        continue;
-      }
-      bool known = false;
-      for (const auto& [name, ptr] : keys) {
-        if (key != name) continue;
-        known = true;
-        const double v = kv.second.as<double>();
-        if (!std::isfinite(v) || !(v > 0) || v > 1e6) throw InputError(file, field, "must be a positive number");
-        *ptr = v;
-      }
-      if (!known) throw InputError(file, field, "unknown key");
-    } catch (const YAML::Exception&) {
-      throw InputError(file, field, key == "enabled" ? "expected true or false" : "expected a number");
-    }
-  }
+  read_flight_section(s, file, "flight.setpoint_shaper", c.enabled,
+                      {{"max_velocity_m_s", &c.max_velocity_m_s},
+                       {"max_acceleration_m_s2", &c.max_acceleration_m_s2},
+                       {"max_angular_velocity_rad_s", &c.max_angular_velocity_rad_s},
+                       {"max_angular_acceleration_rad_s2", &c.max_angular_acceleration_rad_s2},
+                       {"gain_1_s", &c.gain_1_s},
+                       {"capture_m", &c.capture_m},
+                       {"capture_rad", &c.capture_rad}});
   return c;
 }
 

@@ -7,43 +7,19 @@
 #include <cmath>
 
 #include "core/airframe_file.hpp"
-#include "io/errors.hpp"
-#include "io/yaml_keys.hpp"
+#include "flight/flight_section.hpp"
 
 namespace momav {
 
 StalePoseConfig parse_stale_pose_section(const YAML::Node& s, const std::string& file) {
   StalePoseConfig c;
-  if (!s || s.IsNull()) return c;
-  const std::string where = "flight.stale_pose";
-  if (!s.IsMap()) throw InputError(file, where, "expected a mapping");
-  const std::pair<const char*, double*> keys[] = {{"descent_rate_m_s", &c.descent_rate_m_s},
-                                                  {"max_acceleration_m_s2", &c.max_acceleration_m_s2},
-                                                  {"ground_hold_s", &c.ground_hold_s},
-                                                  {"ground_press_m_s2", &c.ground_press_m_s2},
-                                                  {"max_descent_s", &c.max_descent_s},
-                                                  {"trim_time_constant_s", &c.trim_time_constant_s}};
-  for (const auto& kv : s) {
-    const std::string key = io::yaml_key(kv.first, file, where);
-    const std::string field = where + "." + key;
-    try {
-      if (key == "enabled") {
-        c.enabled = kv.second.as<bool>();
-        continue;
-      }
-      bool known = false;
-      for (const auto& [name, ptr] : keys) {
-        if (key != name) continue;
-        known = true;
-        const double v = kv.second.as<double>();
-        if (!std::isfinite(v) || !(v > 0) || v > 1e4) throw InputError(file, field, "must be a positive number");
-        *ptr = v;
-      }
-      if (!known) throw InputError(file, field, "unknown key");
-    } catch (const YAML::Exception&) {
-      throw InputError(file, field, key == "enabled" ? "expected true or false" : "expected a number");
-    }
-  }
+  read_flight_section(s, file, "flight.stale_pose", c.enabled,
+                      {{"descent_rate_m_s", &c.descent_rate_m_s},
+                       {"max_acceleration_m_s2", &c.max_acceleration_m_s2},
+                       {"ground_press_m_s2", &c.ground_press_m_s2},
+                       {"ground_hold_s", &c.ground_hold_s},
+                       {"max_descent_s", &c.max_descent_s},
+                       {"trim_time_constant_s", &c.trim_time_constant_s}});
   return c;
 }
 

@@ -5,8 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
+#include <yaml-cpp/yaml.h>
+
+#include "core/airframe_file.hpp"
 #include "core/rotation.hpp"
+#include "flight/setpoint_relaxation.hpp"
+#include "flight/stale_pose_descent.hpp"
+#include "io/errors.hpp"
+#include "test_support.hpp"
 #include "flight/setpoint_shaper.hpp"
 #include "flight/setpoint_source.hpp"
 
@@ -163,6 +171,45 @@ TEST(SetpointShaper, AFileWithStepsAndCornersIsFlownWithinTheLimitsAndNeverPastI
   EXPECT_NEAR(prev.position_m.z(), 0.7, 1e-5);
   EXPECT_NEAR(prev.position_m.x(), 0.3, 1e-5);
   EXPECT_GT(s.shaped_ticks(), 0);
+}
+
+}  // namespace
+}  // namespace momav
+
+namespace momav {
+namespace {
+
+TEST(FlightSections, ShaperAndStalePoseNumbersComeFromTheAirframeFileAndBadOnesNameTheField) {
+  std::ifstream in(test::geometry("momav"));
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"    max_velocity_m_s: 1.0", "    max_velocity_m_s: 0.7"},
+                                 {"    descent_rate_m_s: 0.2", "    descent_rate_m_s: 0.15\n    enabled: false"},
+                                 {"    max_acceleration_m_s2: 0.5\n    max_angular", "    max_angular"}}) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  const AirframeFile f = parse_airframe_file(text, "t.yaml");
+  EXPECT_DOUBLE_EQ(setpoint_shaper_config(f).max_velocity_m_s, 0.7);
+  EXPECT_DOUBLE_EQ(setpoint_shaper_config(f).max_acceleration_m_s2, 0.5);  // the stated default
+  EXPECT_DOUBLE_EQ(stale_pose_config(f).descent_rate_m_s, 0.15);
+  EXPECT_FALSE(stale_pose_config(f).enabled);
+  EXPECT_NO_THROW(setpoint_relaxation_config(f));  // the flight: section's key check knows both
+  auto message = [](const std::string& yaml) {
+    try {
+      const YAML::Node n = YAML::Load(yaml);
+      parse_setpoint_shaper_section(n["s"], "a.yaml");
+      parse_stale_pose_section(n["p"], "a.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("s: {max_velocity_m_s: -1}").find("flight.setpoint_shaper.max_velocity_m_s"), std::string::npos);
+  EXPECT_NE(message("s: {max_speed: 1}").find("flight.setpoint_shaper.max_speed"), std::string::npos);
+  EXPECT_NE(message("p: {descent_rate_m_s: .nan}").find("flight.stale_pose.descent_rate_m_s"), std::string::npos);
+  EXPECT_NE(message("p: {enabled: maybe}").find("flight.stale_pose.enabled"), std::string::npos);
+  EXPECT_EQ(message("s: {gain_1_s: 10}\np: {ground_hold_s: 1}"), "no error");
 }
 
 }  // namespace

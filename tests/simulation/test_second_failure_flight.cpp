@@ -13,27 +13,10 @@
 
 #include "core/hover_problem.hpp"
 #include "flight/allocation/sqp_allocator.hpp"
-#include "simulation/mocap_settings.hpp"
-#include "simulation/sim_flight.hpp"
-#include "test_support.hpp"
+#include "sim_flight_support.hpp"
 
 namespace momav {
 namespace {
-
-// A copy of momav.yaml whose motors are rated `max_thrust_N` (hover then needs more of each motor).
-std::string momav_rated(double max_thrust_N, const std::string& tag) {
-  std::ifstream in(test::geometry("momav"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  const std::string key = "max_thrust_N: 13.0";
-  const auto at = text.find(key);
-  if (at == std::string::npos) return "";
-  text.replace(at, key.size(), "max_thrust_N: " + std::to_string(max_thrust_N));
-  const std::string path = test::temp_dir(tag) + "/momav_rated.yaml";
-  std::ofstream(path) << text;
-  return path;
-}
 
 struct Result {
   FlightOutcome outcome;
@@ -48,14 +31,7 @@ Result fly(const std::string& airframe, int arm1, double t1, int arm2, double t2
   so.rest_s = 2.0;
   so.origin_m = Eigen::Vector3d(0, 0, 1);
   TrajectorySetpoints sp{SetpointTrajectory(TrajectoryKind::OrientationSweep, so)};
-  SimFlightOptions o;
-  o.airframe = airframe;
-  o.hardware = test::repo_dir() + "/configs/hardware/momav.yaml";
-  o.plant.motor_file = test::repo_dir() + "/configs/motors/tmotor_f100_8331.yaml";
-  o.use_mocap = true;
-  o.mocap = mocap_options_from_cli(test::repo_dir() + "/configs/mocap/optitrack.yaml", {}, false, 1);
-  o.loop.estimator.kind = EstimatorKind::PolynomialFit;
-  o.start_on_ground = true;
+  SimFlightOptions o = test::as_momav_fly_sim(airframe);
   o.inject.push_back({FailureKind::MotorOut, arm1, t1, false});
   o.inject.push_back({FailureKind::MotorOut, arm2, t2, false});
   SimFlight f(o, sp);
@@ -101,7 +77,7 @@ TEST(SecondFailureFlight, TwoMotorsOutTenSecondsApartAreFlownToTheEndIntact) {
     std::string airframe;
     int arm1, arm2;
   };
-  const std::string rated10 = momav_rated(10.0, "second_failure");
+  const std::string rated10 = test::momav_rated(10.0, "second_failure");
   ASSERT_FALSE(rated10.empty());
   for (const Case& c : {Case{test::geometry("momav"), 0, 3}, Case{rated10, 0, 1}, Case{rated10, 0, 3}}) {
     const Result r = fly(c.airframe, c.arm1, 5.0, c.arm2, 15.0);
@@ -130,7 +106,7 @@ TEST(SecondFailureFlight, TwoMotorsOutTenSecondsApartAreFlownToTheEndIntact) {
 // failure's reaction runs (degraded) it answers the nearest producible wrench, never faults, and keeps
 // the throttles within [0, 1].
 TEST(SecondFailureFlight, DegradedAllocationIsBestEffortNotAFault) {
-  const std::string rated = momav_rated(7.0, "degraded_alloc");
+  const std::string rated = test::momav_rated(7.0, "degraded_alloc");
   const Airframe af = load_airframe(rated);
   AllocatorSettings s;
   const double mg = *af.mass_kg * af.gravity_m_s2;

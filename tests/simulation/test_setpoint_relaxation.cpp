@@ -20,6 +20,7 @@
 #include "simulation/sim_flight.hpp"
 #include "heap_counter.hpp"
 #include "io/errors.hpp"
+#include "sim_flight_support.hpp"
 #include "test_support.hpp"
 
 namespace momav {
@@ -39,22 +40,6 @@ class ConstantSetpoint final : public SetpointSource {
   Setpoint s_;
   double d_;
 };
-
-// A copy of momav.yaml whose motors are rated `max_thrust_N` (the simulated
-// motors still give their 13 N thrust constant).
-std::string momav_rated(double max_thrust_N, const std::string& tag) {
-  std::ifstream in(test::geometry("momav"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  const std::string key = "max_thrust_N: 13.0";
-  const auto at = text.find(key);
-  if (at == std::string::npos) return "";
-  text.replace(at, key.size(), "max_thrust_N: " + std::to_string(max_thrust_N));
-  const std::string path = test::temp_dir(tag) + "/momav_rated.yaml";
-  std::ofstream(path) << text;
-  return path;
-}
 
 ActuatorFailures motors(std::initializer_list<int> arms) {
   ActuatorFailures f;
@@ -268,7 +253,7 @@ FlightResult fly(const std::string& airframe, const Eigen::Quaterniond& q, doubl
 // more than 0.85 x 10 N there. The set-point is relaxed to a feasible
 // orientation and the flight goes on.
 TEST(SetpointRelaxation, DoubleMotorFailureRelaxesTheOrientationSetpoint) {
-  const std::string path = momav_rated(10.0, "relax_double");
+  const std::string path = test::momav_rated(10.0, "relax_double");
   ASSERT_FALSE(path.empty());
   const Airframe af = load_airframe(path);
   HoverFeasibility feas(af, 0.85);
@@ -314,7 +299,7 @@ TEST(SetpointRelaxation, DoubleMotorFailureRelaxesTheOrientationSetpoint) {
 // A MOMAV whose motors give 7 N (airframe file): with two motors out no
 // orientation can hover within 0.85 x 7 N (closed form above): it lands and disarms.
 TEST(SetpointRelaxation, NoFeasibleOrientationLandsAndDisarms) {
-  const std::string path = momav_rated(7.0, "relax_land");
+  const std::string path = test::momav_rated(7.0, "relax_land");
   ASSERT_FALSE(path.empty());
   const FlightResult r = fly(path, quaternion_zyx(0.3, 0.2, 0), 2.0, 15.0);
   std::printf("landing: touchdown %.2f m/s at %.2f s; throttle %.3f..%.3f; max tick %.0f us\n", r.touchdown_speed,

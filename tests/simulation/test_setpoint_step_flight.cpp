@@ -10,24 +10,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "simulation/mocap_settings.hpp"
-#include "simulation/sim_flight.hpp"
-#include "test_support.hpp"
+#include "sim_flight_support.hpp"
 
 namespace momav {
 namespace {
-
-SimFlightOptions as_momav_fly_sim() {
-  SimFlightOptions o;
-  o.airframe = test::geometry("momav");
-  o.hardware = test::repo_dir() + "/configs/hardware/momav.yaml";
-  o.plant.motor_file = test::repo_dir() + "/configs/motors/tmotor_f100_8331.yaml";
-  o.use_mocap = true;
-  o.mocap = mocap_options_from_cli(test::repo_dir() + "/configs/mocap/optitrack.yaml", {}, false, 1);
-  o.loop.estimator.kind = EstimatorKind::PolynomialFit;
-  o.start_on_ground = true;
-  return o;
-}
 
 struct StepResult {
   FlightOutcome outcome;
@@ -43,7 +29,7 @@ StepResult fly_step(double dx, double dz) {
   csv << "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n0,0,0,1,0,0,0\n3,0,0,1,0,0,0\n3.001," << dx << ",0," << 1 + dz
       << ",0,0,0\n8," << dx << ",0," << 1 + dz << ",0,0,0\n";
   const SetpointFile file = SetpointFile::from_text(csv.str(), "steps.csv");
-  SimFlight f(as_momav_fly_sim(), file);
+  SimFlight f(test::as_momav_fly_sim(), file);
   f.run();
   StepResult r;
   // The step's time in the flight: where the flown (shaped) set-point first leaves the hover point.
