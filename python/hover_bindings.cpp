@@ -14,6 +14,9 @@
 #include "core/wrench_map.hpp"
 
 namespace momav::py_bind {
+using namespace momav::core;
+using namespace momav::analysis;
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

@@ -12,7 +12,8 @@
 #include "io/parallel_chunks.hpp"
 #include "io/progress.hpp"
 
-namespace momav {
+namespace momav::analysis {
+using namespace momav::core;
 
 HoverLimits efficiency_limits(const Airframe& af, const EfficiencyOptions& opt) {
   HoverLimits lim;
@@ -29,7 +30,7 @@ HoverLimits efficiency_limits(const Airframe& af, const EfficiencyOptions& opt) 
     }
     if (opt.max_thrust_N > 0) lim.max_thrust = lim.max_thrust.cwiseMin(opt.max_thrust_N / weight_N);
   } else if (opt.max_thrust_N > 0) {
-    if (!(opt.mass_kg > 0)) throw InputError("", "--mass", "needed with --max-thrust (must be > 0)");
+    if (!(opt.mass_kg > 0)) throw InputError("", "EfficiencyOptions.mass_kg", "needed with --max-thrust (must be > 0)");
     const double weight_N = opt.mass_kg * af.gravity_m_s2;
     lim.max_thrust = ArmVector::Constant(af.arm_count(), opt.max_thrust_N / weight_N);
   }
@@ -115,4 +116,4 @@ void write_efficiency_csv(const EfficiencyMap& map, const std::string& path) {
   f.commit();
 }
 
-}  // namespace momav
+}  // namespace momav::analysis

@@ -17,6 +17,8 @@
 #include "io/interrupt.hpp"
 
 namespace momav::cli {
+using namespace momav::core;
+using namespace momav::flight;
 namespace {
 
 struct Args {

@@ -11,7 +11,8 @@
 #include "flight/setpoint_relaxation.hpp"
 #include "io/interrupt.hpp"
 
-namespace momav {
+namespace momav::flight {
+using namespace momav::core;
 
 FlightLoop::FlightLoop(const Airframe& af, Allocator& alloc, PoseController& pid, hw::MomavLink& link,
                        PoseSource& pose, const SetpointSource& sp, FlightLog& log, FlightLoopOptions o)
@@ -497,4 +498,4 @@ bool FlightLoop::airborne() const {
 
 bool FlightLoop::relaxation_landing() const { return relax_ && relax_->landing(); }
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -39,7 +39,7 @@
 #include "flight/pose_input/state_estimator.hpp"
 #include "hardware/momav_link.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 struct FlightLoopOptions {
   double rate_hz = 250.0;
@@ -50,7 +50,7 @@ struct FlightLoopOptions {
   double watchdog_window_s = 2.0;
   bool auto_arm = false;         // arm once, as soon as allowed (simulation, tests)
   bool poll_interrupt = true;    // treat io::interrupted() as a fault (SIGINT/SIGTERM)
-  // Pose -> velocity estimation for the PID (issue 10). Difference = the
+  // Pose -> velocity estimation for the PID. Difference = the
   // PID's own differencing of successive ticks' poses (the old behaviour).
   StateEstimatorOptions estimator{};
   // Integrals only above the arming height + pose_controller.integral_min_height_m
@@ -75,7 +75,7 @@ class SetpointRelaxation;
 
 class FlightLoop {
  public:
-  FlightLoop(const Airframe& airframe, Allocator& allocator, PoseController& controller, hw::MomavLink& link,
+  FlightLoop(const core::Airframe& airframe, Allocator& allocator, PoseController& controller, hw::MomavLink& link,
              PoseSource& pose, const SetpointSource& setpoints, FlightLog& log, FlightLoopOptions options = {});
 
   // Before the first tick: probe the controllers and read their state (arm
@@ -161,7 +161,7 @@ class FlightLoop {
   bool relaxation_landing() const;
   void log_event(double now, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
 
-  const Airframe& af_;
+  const core::Airframe& af_;
   Allocator& alloc_;
   PoseController& pid_;
   hw::MomavLink& link_;
@@ -205,4 +205,4 @@ class FlightLoop {
   Eigen::Vector3d force_cmd_ = Eigen::Vector3d::Zero(), torque_cmd_ = Eigen::Vector3d::Zero();  // to the allocator
 };
 
-}  // namespace momav
+}  // namespace momav::flight

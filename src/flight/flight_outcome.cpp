@@ -7,7 +7,7 @@
 #include "flight/flight_loop.hpp"
 #include "flight/operator/operator_logic.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 namespace {
 FlightOutcome observe(const FlightLog& log, const FlightLoop& loop, const OperatorLogic* op) {
@@ -123,4 +123,4 @@ int outcome_exit_status(const std::string& o) {
   return 3;
 }
 
-}  // namespace momav
+}  // namespace momav::flight

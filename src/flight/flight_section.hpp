@@ -12,7 +12,7 @@
 #include "io/errors.hpp"
 #include "io/yaml_keys.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 inline void read_flight_section(const YAML::Node& s, const std::string& file, const std::string& where, bool& enabled,
                                 std::initializer_list<std::pair<const char*, double*>> keys) {
@@ -41,4 +41,4 @@ inline void read_flight_section(const YAML::Node& s, const std::string& file, co
   }
 }
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -12,7 +12,7 @@
 #include "flight/vehicle_stack.hpp"
 #include "hardware/linux_i2c_bus.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 // Time a flight has after its time limit to land before the motors stop.
 inline constexpr double kOnboardLandingBudgetS = 30.0;
@@ -65,4 +65,4 @@ class OnboardFlight {
   bool stdin_closed_ = false;
 };
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -11,7 +11,8 @@
 #include "flight/pose_controller.hpp"
 #include "flight/flight_section.hpp"
 
-namespace momav {
+namespace momav::flight {
+using namespace momav::core;
 
 SetpointShaperConfig parse_setpoint_shaper_section(const YAML::Node& s, const std::string& file) {
   SetpointShaperConfig c;
@@ -157,4 +158,4 @@ Setpoint SetpointShaper::step(const Setpoint& t, double dt) {
   return out;
 }
 
-}  // namespace momav
+}  // namespace momav::flight

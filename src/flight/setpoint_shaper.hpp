@@ -39,9 +39,11 @@ namespace YAML {
 class Node;
 }
 
-namespace momav {
-
+namespace momav::core {
 struct AirframeFile;
+}
+
+namespace momav::flight {
 
 struct SetpointShaperConfig {
   bool enabled = true;
@@ -57,7 +59,7 @@ struct SetpointShaperConfig {
 // The `flight: setpoint_shaper:` section (all keys optional; `node` undefined
 // when absent). InputError naming the file and field.
 SetpointShaperConfig parse_setpoint_shaper_section(const YAML::Node& node, const std::string& origin);
-SetpointShaperConfig setpoint_shaper_config(const AirframeFile& file);
+SetpointShaperConfig setpoint_shaper_config(const core::AirframeFile& file);
 
 // The square-root law of the shaping mode: the velocity towards a target at
 // signed distance e that can still stop on it with deceleration a_max (linear
@@ -89,4 +91,4 @@ class SetpointShaper {
   long shaped_ticks_ = 0;
 };
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -9,7 +9,8 @@
 #include "core/airframe_file.hpp"
 #include "flight/flight_section.hpp"
 
-namespace momav {
+namespace momav::flight {
+using namespace momav::core;
 
 StalePoseConfig parse_stale_pose_section(const YAML::Node& s, const std::string& file) {
   StalePoseConfig c;
@@ -86,4 +87,4 @@ bool StalePoseDescent::expired(double now) const {
   return touchdown_t_ >= 0 && t_ - touchdown_t_ >= c_.ground_hold_s - 1e-9;
 }
 
-}  // namespace momav
+}  // namespace momav::flight

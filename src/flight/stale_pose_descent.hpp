@@ -38,9 +38,11 @@ namespace YAML {
 class Node;
 }
 
-namespace momav {
-
+namespace momav::core {
 struct AirframeFile;
+}
+
+namespace momav::flight {
 
 struct StalePoseConfig {
   bool enabled = true;                // false: throttle 0 at once (the old reaction)
@@ -52,7 +54,7 @@ struct StalePoseConfig {
   double trim_time_constant_s = 0.5;
 };
 StalePoseConfig parse_stale_pose_section(const YAML::Node& node, const std::string& origin);
-StalePoseConfig stale_pose_config(const AirframeFile& file);
+StalePoseConfig stale_pose_config(const core::AirframeFile& file);
 
 class StalePoseDescent {
  public:
@@ -86,4 +88,4 @@ class StalePoseDescent {
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
 };
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -23,7 +23,7 @@
 #include "hardware/hardware_config.hpp"
 #include "hardware/momav_link.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 struct VehicleStackOptions {
   AllocatorKind allocator = AllocatorKind::Sqp;
@@ -39,18 +39,18 @@ struct VehicleStackOptions {
 // flight, ground_contact) each layer takes from it.
 struct FlyableAirframe {
   std::string path;
-  Airframe airframe;
-  AirframeFile file;
+  core::Airframe airframe;
+  core::AirframeFile file;
 };
 // Checks that the airframe of a file already read can fly: mass_kg present
 // (InputError naming the file and field otherwise).
-FlyableAirframe flyable_airframe(const AirframeFile& file);
+FlyableAirframe flyable_airframe(const core::AirframeFile& file);
 // Reads `path` once and checks it as above.
 FlyableAirframe load_flyable_airframe(const std::string& path);
 
 // The airframe's arms must match the hardware's slots one to one (the real
 // drone: six); otherwise InputError naming both counts.
-void check_arm_slots(const Airframe& airframe, const std::string& airframe_path, const hw::HardwareConfig& hardware);
+void check_arm_slots(const core::Airframe& airframe, const std::string& airframe_path, const hw::HardwareConfig& hardware);
 
 class VehicleStack {
  public:
@@ -59,7 +59,7 @@ class VehicleStack {
                PoseSource& pose, const SetpointSource& setpoints, FlightLog& log, const VehicleStackOptions& options);
   ~VehicleStack();
 
-  const Airframe& airframe() const { return af_.airframe; }
+  const core::Airframe& airframe() const { return af_.airframe; }
   const std::string& airframe_path() const { return af_.path; }
   Allocator& allocator() { return *alloc_; }
   PoseController& controller() { return *pid_; }
@@ -78,4 +78,4 @@ class VehicleStack {
   std::unique_ptr<SetpointRelaxation> relax_;
 };
 
-}  // namespace momav
+}  // namespace momav::flight

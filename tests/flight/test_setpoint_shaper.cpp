@@ -18,6 +18,9 @@
 #include "flight/setpoint_shaper.hpp"
 #include "flight/setpoint_source.hpp"
 
+using namespace momav::core;
+using namespace momav::flight;
+
 namespace momav {
 namespace {
 

@@ -12,14 +12,14 @@ namespace momav::test {
 
 // The simulated drone as `momav fly --sim` flies it: from the ground, the airframe's fitted motors
 // (tmotor_f100_8331), OptiTrack-like motion capture through NatNet, the polyfit estimator.
-inline SimFlightOptions as_momav_fly_sim(const std::string& airframe = geometry("momav")) {
-  SimFlightOptions o;
+inline simulation::SimFlightOptions as_momav_fly_sim(const std::string& airframe = geometry("momav")) {
+  simulation::SimFlightOptions o;
   o.airframe = airframe;
   o.hardware = repo_dir() + "/configs/hardware/momav.yaml";
   o.plant.motor_file = repo_dir() + "/configs/motors/tmotor_f100_8331.yaml";
   o.use_mocap = true;
-  o.mocap = mocap_options_from_cli(repo_dir() + "/configs/mocap/optitrack.yaml", {}, false, 1);
-  o.loop.estimator.kind = EstimatorKind::PolynomialFit;
+  o.mocap = simulation::mocap_options_from_cli(repo_dir() + "/configs/mocap/optitrack.yaml", {}, false, 1);
+  o.loop.estimator.kind = flight::EstimatorKind::PolynomialFit;
   o.start_on_ground = true;
   return o;
 }

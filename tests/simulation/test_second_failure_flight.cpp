@@ -15,6 +15,10 @@
 #include "flight/allocation/sqp_allocator.hpp"
 #include "sim_flight_support.hpp"
 
+using namespace momav::core;
+using namespace momav::flight;
+using namespace momav::simulation;
+
 namespace momav {
 namespace {
 

@@ -12,6 +12,10 @@
 
 #include "sim_flight_support.hpp"
 
+using namespace momav::core;
+using namespace momav::flight;
+using namespace momav::simulation;
+
 namespace momav {
 namespace {
 

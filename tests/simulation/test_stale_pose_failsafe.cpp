@@ -12,6 +12,10 @@
 #include "simulation/sim_flight.hpp"
 #include "test_support.hpp"
 
+using namespace momav::core;
+using namespace momav::flight;
+using namespace momav::simulation;
+
 namespace momav {
 namespace {
 

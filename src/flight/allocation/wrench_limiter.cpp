@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-namespace momav {
+namespace momav::flight {
+using namespace momav::core;
 
 const char* to_string(WrenchLimit l) {
   switch (l) {
@@ -112,4 +113,4 @@ LimitedWrench limit_wrench(const AllocationModel& model, const Wrench& t_in, con
   return r;
 }
 
-}  // namespace momav
+}  // namespace momav::flight

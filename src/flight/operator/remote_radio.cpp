@@ -3,7 +3,7 @@
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 RadioFrame to_radio_frame(const hw::RadioChannelFrame& f, const RemoteConfig& c) {
   RadioFrame r;
@@ -72,4 +72,4 @@ void SerialRadio::poll(double now, RemoteInput& in) {
   }
 }
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace momav {
+namespace momav::flight {
 
 const char* to_string(PoseRejection r) {
   switch (r) {
@@ -46,4 +46,4 @@ PoseRejection PoseGate::check(const PoseSample& s, double now) {
   return PoseRejection::None;
 }
 
-}  // namespace momav
+}  // namespace momav::flight

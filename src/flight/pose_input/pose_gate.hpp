@@ -21,7 +21,7 @@
 
 #include "flight/pose_input/pose_source.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 struct PoseGateOptions {
   double volume_min_m[3] = {-10.0, -10.0, -1.0};
@@ -58,4 +58,4 @@ class PoseGate {
   double last_ok_arrival_ = 0;
 };
 
-}  // namespace momav
+}  // namespace momav::flight

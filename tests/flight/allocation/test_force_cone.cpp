@@ -11,6 +11,9 @@
 #include "flight/allocation/wrench_limiter.hpp"
 #include "test_support.hpp"
 
+using namespace momav::core;
+using namespace momav::flight;
+
 namespace momav {
 namespace {
 
