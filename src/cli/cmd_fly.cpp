@@ -52,7 +52,7 @@ struct Args {
   double telemetry_rate_hz = 50;
   std::string remote, remote_config = "configs/remote/taranis.yaml", remote_script, link_loss;
   std::string remote_protocol, remote_log, remote_replay;  // sbus | crsf; radio byte logs
-  std::vector<std::string> inject;  // --inject motor-out:ARM@T_S | arm-jam:ARM@T_S (simulation)
+  std::vector<std::string> inject;  // --inject KIND@T_S (simulation/fault_injection.hpp)
 };
 
 // The live telemetry stream, when --telemetry is given.
@@ -260,6 +260,26 @@ int finish(const Args& a, const FlightLog& log, Fault fault, bool interrupted, d
   return fault == Fault::None && !outcome.failsafe ? status : kExitAnswerNo;
 }
 
+// What was injected and how much of it reached the flight software (frames changed or withheld,
+// failed I2C transfers), with the ground truth of the simulated drone.
+nlohmann::json injections_json(const SimFlight& f) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Injection& i : f.injections()) list.push_back(format_injection(i));
+  const GroundTruth g = f.ground_truth();
+  nlohmann::json j = {{"inject", list},
+                      {"failed_i2c_transfers", f.faulty_bus().failed_transfers()},
+                      {"ground_truth",
+                       {{"crashed", g.crashed},
+                        {"lost_control", g.lost_control},
+                        {"max_position_error_m", g.max_position_error_m},
+                        {"max_orientation_error_deg", g.max_orientation_error_deg},
+                        {"max_armed_touchdown_speed_m_s", g.max_armed_touchdown_speed_m_s},
+                        {"max_touchdown_speed_m_s", g.max_touchdown_speed_m_s},
+                        {"motors_stopped_height_m", g.motors_stopped_height_m}}}};
+  if (const SimMocapPoseSource* m = f.mocap_pose_source()) j["pose_frames_faulted"] = m->frames_faulted();
+  return j;
+}
+
 void run_sim(const Args& a) {
   const auto sp = make_setpoints(a);
   SimFlightOptions o;
@@ -310,8 +330,9 @@ void run_sim(const Args& a) {
       if (!(o.max_duration_s > 0)) o.max_duration_s = replay->end_s();
       radio = std::move(replay);
     } else if (!a.remote_script.empty()) {
+      // Heard through a simulated receiver's bytes (simulation/sim_receiver.hpp), where radio faults enter.
       script = std::make_unique<RemoteScript>(load_remote_script(a.remote_script));
-      radio = std::make_unique<ScriptedRadio>(*script);
+      o.remote_script = script.get();
       // Up to just past the last row, so that row is applied too.
       if (!(o.max_duration_s > 0)) o.max_duration_s = script->end_s() + 0.05;
     } else {
@@ -324,7 +345,8 @@ void run_sim(const Args& a) {
     o.remote = rc.get();
     o.radio = radio.get();
   }
-  for (const std::string& text : a.inject) o.inject.push_back(parse_injected_failure(text, af.arm_count()));
+  for (const std::string& text : a.inject) o.injections.push_back(parse_injection(text, af.arm_count()));
+  o.signals_to_process = true;  // signal:NAME is raised in this process, whose handlers are installed below
   if (o.max_duration_s > 0)
     check_flight_length(o.max_duration_s, a.rate, a.duration > 0 ? "--duration" : "--remote-script");
   else
@@ -340,7 +362,9 @@ void run_sim(const Args& a) {
     std::fprintf(stderr, "momav fly: %ld receiver bytes recorded to %s\n", serial_radio->finish_recording(),
                  a.remote_log.c_str());
   const nlohmann::json failures = detected_failures_json(f.loop().failure_detector(), f.injected());
-  set_exit_status(finish(a, f.log(), f.loop().fault(), f.loop().signals() > 0, wall, f.outcome(), &failures, &simulation));
+  nlohmann::json sim = simulation;
+  sim["injections"] = injections_json(f);
+  set_exit_status(finish(a, f.log(), f.loop().fault(), f.loop().signals() > 0, wall, f.outcome(), &failures, &sim));
 }
 
 void run_hardware(const Args& a) {
@@ -452,7 +476,9 @@ void setup(CLI::App& parent) {
   c->add_option("--estimator", a->estimator, "velocity estimation: polyfit (order 2, 24 frames) | difference")
       ->capture_default_str();
   c->add_option("--inject", a->inject,
-                "simulation: inject a failure, motor-out:ARM@T_S or arm-jam:ARM@T_S (repeatable)");
+                "simulation: inject a fault at T_S (repeatable): motor-out:ARM, arm-jam:ARM, pose-nan[:position|:quaternion], "
+                "pose-jump:DX,DY,DZ, pose-freeze:S, pose-loss:S, setpoint-step:DX,DY,DZ, radio-loss:S, "
+                "radio-channel:CH=V:S, i2c-error:ADDR:N, signal:INT|TERM|HUP|PIPE, each followed by @T_S");
   c->add_flag("--fast", a->fast, "simulation: run faster than real time (same fixed step)");
   c->add_option("--duration", a->duration, "stop after this many seconds (0: the trajectory's length)");
   c->add_option("--log", a->log, "CSV flight log")->capture_default_str();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <thread>
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 #include "flight/allocation/pinv_allocator.hpp"
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
+#include "io/interrupt.hpp"
 
 namespace momav {
 
@@ -60,6 +62,35 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   }
   check_arm_slots(airframe, af_path, hw_);
 
+  // Injections: each kind where the real fault enters (fault_injection.hpp).
+  if (o.remote_script && o.radio) throw InputError("", "remote_script", "give a radio or a script, not both");
+  for (const Injection& f : o.injections) {
+    if (f.kind == InjectionKind::MotorOut || f.kind == InjectionKind::ArmJam) {
+      if (f.arm >= airframe.arm_count())
+        throw InputError("", "--inject", fmt::format("'{}': ARM must be 0..{}", format_injection(f), airframe.arm_count() - 1));
+      o_.inject.push_back(InjectedFailure{f.kind == InjectionKind::MotorOut ? FailureKind::MotorOut : FailureKind::ArmJam,
+                                          f.arm, f.at_s, false});
+    }
+    if (is_pose_fault(f.kind) && !o.use_mocap)
+      throw InputError("", "--inject", fmt::format("'{}': pose faults need the simulated motion capture", format_injection(f)));
+    if (is_radio_fault(f.kind) && !o.remote_script)
+      throw InputError("", "--inject",
+                       fmt::format("'{}': radio faults need a scripted transmitter (--remote-script)", format_injection(f)));
+    if (f.kind == InjectionKind::SetpointStep && (o.radio || o.remote_script))
+      throw InputError("", "--inject",
+                       fmt::format("'{}': a transmitter's set-points are its sticks (try radio-channel)", format_injection(f)));
+    if (f.kind == InjectionKind::Signal) signals_.push_back(f);
+  }
+  if (o.remote_script) {
+    if (!o.remote) throw InputError("", "remote", "a remote script needs its remote file");
+    receiver_ = std::make_unique<SimReceiver>(*o.remote_script, *o.remote);
+    for (const Injection& f : o.injections)
+      if (is_radio_fault(f.kind) && !receiver_->add_fault(f))
+        throw InputError("", "--inject", fmt::format("at most {} radio faults", SimReceiver::kMaxFaults));
+    o_.radio = receiver_.get();
+  }
+  RadioSource* const radio = o_.radio;
+
   // Start hovering at the first set-point, arms at the pseudoinverse hover angles.
   plant::PlantOptions po = o.plant;
   if (!po.motor_file.empty()) po.motor_file = io::resolve_data_file(po.motor_file, "configs/motors", ".yaml");
@@ -72,15 +103,15 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   po.initial.position_m = s0.position_m;
   po.initial.orientation = s0.orientation;
   po.ground = plant::ground_contact(airframe_.file);
-  if (o.radio && !o.start_on_ground) throw InputError("", "radio", "a radio-operated simulated flight starts on the ground");
-  if (o.radio && !o.remote) throw InputError("", "remote", "a radio needs its remote file");
-  if (o.radio && !(o.max_duration_s > 0)) throw InputError("", "max_duration_s", "a radio-operated flight needs a duration");
+  if (radio && !o.start_on_ground) throw InputError("", "radio", "a radio-operated simulated flight starts on the ground");
+  if (radio && !o.remote) throw InputError("", "remote", "a radio needs its remote file");
+  if (radio && !(o.max_duration_s > 0)) throw InputError("", "max_duration_s", "a radio-operated flight needs a duration");
   if (o.start_on_ground) {
     if (!po.ground) throw InputError(af_path, "ground_contact", "missing (needed to start on the ground)");
     // Resting level on the legs, body origin at z = 0 (ground_contact.hpp), arms at rest (angle 0).
     const double yaw = euler_zyx(s0.orientation.toRotationMatrix())[2];
-    po.initial.position_m = o.radio ? Eigen::Vector3d::Zero() : Eigen::Vector3d(s0.position_m.x(), s0.position_m.y(), 0);
-    po.initial.orientation = o.radio ? Eigen::Quaterniond::Identity() : quaternion_zyx(0, 0, yaw);
+    po.initial.position_m = radio ? Eigen::Vector3d::Zero() : Eigen::Vector3d(s0.position_m.x(), s0.position_m.y(), 0);
+    po.initial.orientation = radio ? Eigen::Quaterniond::Identity() : quaternion_zyx(0, 0, yaw);
     po.initial_arm_angle_rad.fill(0.0);
   } else {
     PinvAllocator pinv(airframe, allocator_settings(airframe_.file));
@@ -91,28 +122,43 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
     for (int i = 0; i < hw::kMaxArmSlots && i < airframe.arm_count(); ++i) po.initial_arm_angle_rad[i] = out.arm_angle_rad[i];
   }
   const SetpointSource* flown = &sp;
-  if (o.start_on_ground && !o.radio) {
+  if (o.start_on_ground && !radio) {
     grounded_ = std::make_unique<TakeoffLandingSetpoints>(sp, po.initial.position_m);
     flown = grounded_.get();
   }
+  for (const Injection& f : o.injections) {
+    if (f.kind != InjectionKind::SetpointStep) continue;
+    if (!stepped_) stepped_ = std::make_unique<SteppedSetpoints>(*flown);
+    if (!stepped_->add_step(f))
+      throw InputError("", "--inject", fmt::format("at most {} set-point steps", SteppedSetpoints::kMaxSteps));
+  }
+  const double flown_duration_s = flown->duration_s();
+  if (stepped_) flown = stepped_.get();
   plant_ = std::make_unique<plant::MomavPlant>(airframe, hw_, po);
-  link_ = std::make_unique<hw::MomavLink>(plant_->bus(), hw_);
+  faulty_bus_ = std::make_unique<FaultyI2cBus>(plant_->bus());
+  for (const Injection& f : o.injections)
+    if (f.kind == InjectionKind::I2cError && !faulty_bus_->add_fault(f.address, f.count, f.at_s))
+      throw InputError("", "--inject", fmt::format("at most {} i2c-error injections", FaultyI2cBus::kMaxFaults));
+  link_ = std::make_unique<hw::MomavLink>(*faulty_bus_, hw_);
   pose_ = std::make_unique<SimPoseSource>(*plant_, o.pose);
-  const double limit = o.max_duration_s > 0 ? o.max_duration_s : flown->duration_s() + 1.0;
+  const double limit = o.max_duration_s > 0 ? o.max_duration_s : flown_duration_s + 1.0;
   if (o.use_mocap) {
     plant::MocapOptions mo = o.mocap;
     plant::validate(mo, "mocap");
-    if (mo.occlusion_start_s < 0) mo.occlusion_start_s = 0.5 * std::min(limit, flown->duration_s());
+    if (mo.occlusion_start_s < 0) mo.occlusion_start_s = 0.5 * std::min(limit, flown_duration_s);
     mocap_ = std::make_unique<SimMocapPoseSource>(*plant_, mo);
+    for (const Injection& f : o.injections)
+      if (is_pose_fault(f.kind) && !mocap_->add_fault(f))
+        throw InputError("", "--inject", fmt::format("at most {} pose faults", SimMocapPoseSource::kMaxFaults));
   }
   PoseSource& pose = mocap_ ? static_cast<PoseSource&>(*mocap_) : static_cast<PoseSource&>(*pose_);
   VehicleStackOptions vo;
   vo.allocator = o.allocator;
   vo.loop = o.loop;
-  vo.loop.auto_arm = !o.radio;
+  vo.loop.auto_arm = !radio;
   vo.loop.gate_integrals_by_height = o.start_on_ground;
-  vo.remote = o.radio ? o.remote : nullptr;
-  vo.radio = o.radio;
+  vo.remote = radio ? o.remote : nullptr;
+  vo.radio = radio;
   stack_ = std::make_unique<VehicleStack>(airframe_, hw_, *link_, pose, *flown, log_, vo);
   log_.reserve(std::size_t((limit + kLandingBudgetS) * vo.loop.rate_hz) + 16);
 }
@@ -141,8 +187,17 @@ void SimFlight::run(const std::function<void(double)>& on_tick) {
     if (t >= limit + (landing_requested ? kLandingBudgetS : 0.0)) break;
     if (on_tick) on_tick(t);
     apply_due_failures(o_.inject, t, *plant_);
+    faulty_bus_->set_time(t);
+    if (stepped_) stepped_->set_armed_at(stack_->loop().first_armed_time_s());
+    for (Injection& s : signals_) {
+      if (s.signal == 0 || t + 1e-12 < s.at_s) continue;
+      if (o_.signals_to_process) std::raise(s.signal);
+      else io::raise_flight_signal(s.signal);
+      s.signal = 0;  // delivered
+    }
     ++ticks_;
     const bool go = stack_->loop().tick(t);
+    record_truth(t);
     if (!go || stack_->loop().fault() == Fault::Signal) break;
     plant_->advance(dt);
     if (!o_.fast)
@@ -155,6 +210,70 @@ void SimFlight::run(const std::function<void(double)>& on_tick) {
     const double t0 = stack_->loop().first_armed_time_s();
     log_.set_error_window(t0 + grounded_->inner_start_s(), t0 + grounded_->inner_end_s());
   }
+}
+
+void SimFlight::record_truth(double t) {
+  if (!stack_->loop().arming().armed() || log_.rows().empty()) {
+    p_over_since_ = r_over_since_ = -1;
+    return;
+  }
+  const FlightLogRow& row = log_.rows().back();
+  const auto& st = plant_->state();
+  const Eigen::Vector3d sp(row.setpoint_position_m[0], row.setpoint_position_m[1], row.setpoint_position_m[2]);
+  const Eigen::Quaterniond qs(row.setpoint_orientation_wxyz[0], row.setpoint_orientation_wxyz[1],
+                              row.setpoint_orientation_wxyz[2], row.setpoint_orientation_wxyz[3]);
+  const double ep = (sp - st.position_m).norm();
+  const double er = qs.norm() > 0.5 ? qs.normalized().angularDistance(st.orientation) * 180.0 / M_PI : 0.0;
+  if (!truth_armed_) first_armed_z_ = st.position_m.z();
+  truth_armed_ = true;
+  last_armed_t_ = t;
+  last_armed_z_ = st.position_m.z();
+  truth_max_p_ = std::max(truth_max_p_, ep);
+  truth_max_r_deg_ = std::max(truth_max_r_deg_, er);
+  const OutcomeThresholds th;
+  if (ep > th.position_error_m) {
+    if (p_over_since_ < 0) p_over_since_ = t;
+    p_over_longest_ = std::max(p_over_longest_, t - p_over_since_);
+  } else {
+    p_over_since_ = -1;
+  }
+  if (er > th.orientation_error_deg) {
+    if (r_over_since_ < 0) r_over_since_ = t;
+    r_over_longest_ = std::max(r_over_longest_, t - r_over_since_);
+  } else {
+    r_over_since_ = -1;
+  }
+}
+
+GroundTruth SimFlight::ground_truth(const OutcomeThresholds& th) const {
+  GroundTruth g;
+  g.ever_armed = truth_armed_;
+  g.max_position_error_m = truth_max_p_;
+  g.max_orientation_error_deg = truth_max_r_deg_;
+  g.longest_position_excursion_s = p_over_longest_;
+  g.longest_orientation_excursion_s = r_over_longest_;
+  if (!truth_armed_) return g;
+  // Where the motors stopped: the last armed tick, unless the flight ended armed (then the plant's state now).
+  const bool still_armed = stack_->loop().arming().armed();
+  g.motors_stopped_height_m = (still_armed ? plant_->state().position_m.z() : last_armed_z_) - first_armed_z_;
+  if (const plant::GroundContact* gc = plant_->ground()) {
+    bool airborne = false;
+    for (int k = 0; k < gc->events(); ++k) {
+      const plant::ContactEvent& e = gc->event(k);
+      if (!e.touchdown) {
+        airborne = true;
+        continue;
+      }
+      if (!airborne) continue;
+      const double v = -e.vertical_speed_m_s;
+      g.max_touchdown_speed_m_s = std::max(g.max_touchdown_speed_m_s, v);
+      if (e.t_s <= last_armed_t_ + 1.5 / o_.loop.rate_hz || still_armed)
+        g.max_armed_touchdown_speed_m_s = std::max(g.max_armed_touchdown_speed_m_s, v);
+    }
+  }
+  g.crashed = g.max_armed_touchdown_speed_m_s > th.touchdown_speed_m_s || g.motors_stopped_height_m > th.cut_height_m;
+  g.lost_control = p_over_longest_ > th.error_hold_s || r_over_longest_ > th.error_hold_s;
+  return g;
 }
 
 FlightOutcome SimFlight::outcome() const {

@@ -10,6 +10,9 @@
 #include <string>
 
 #include "simulation/fault_injection.hpp"
+#include "simulation/faulty_i2c_bus.hpp"
+#include "simulation/sim_receiver.hpp"
+#include "simulation/stepped_setpoints.hpp"
 #include "flight/flight_loop.hpp"
 #include "flight/vehicle_stack.hpp"
 #include "simulation/sim_mocap_pose_source.hpp"
@@ -78,6 +81,32 @@ struct SimFlightOptions {
   const RemoteConfig* remote = nullptr;
   RadioSource* radio = nullptr;
   std::vector<InjectedFailure> inject;  // failures injected into the plant at their times
+  // Faults of every kind (simulation/fault_injection.hpp), each where the real one enters:
+  // motor-out/arm-jam join `inject`; pose faults need use_mocap; radio faults a remote_script;
+  // setpoint-step a flight without a radio. InputError naming "--inject" otherwise.
+  std::vector<Injection> injections;
+  // A scripted transmitter (needs `remote`, instead of `radio`): heard through a simulated
+  // receiver's bytes (simulation/sim_receiver.hpp). Must outlive the SimFlight.
+  const RemoteScript* remote_script = nullptr;
+  // signal:NAME injections: true = raise() the signal in this process (its handlers must be
+  // installed: io::install_flight_signal_handlers); false = io::raise_flight_signal (tests).
+  bool signals_to_process = false;
+};
+
+// What the simulated drone really did, from the plant's state and contact model rather than
+// from what the flight software measured or logged: the independent check of a flight's
+// outcome (tests, `momav bench safety`). Errors are against the set-point the loop flew each
+// armed tick; a crash by the truth is a touchdown faster than `touchdown_speed_m_s` while
+// armed, or the motors stopped more than `cut_height_m` above the true arming height.
+struct GroundTruth {
+  double max_position_error_m = 0, max_orientation_error_deg = 0;  // true pose vs set-point, armed ticks
+  double longest_position_excursion_s = 0;     // longest run of armed ticks with the true position error > 0.5 m
+  double longest_orientation_excursion_s = 0;  // ... orientation error > 30 deg
+  double max_armed_touchdown_speed_m_s = 0;    // fastest touchdown while armed (after take-off)
+  double max_touchdown_speed_m_s = 0;          // fastest touchdown after take-off, armed or not
+  double motors_stopped_height_m = 0;          // true height over the arming height at the last armed tick
+  bool ever_armed = false;
+  bool crashed = false, lost_control = false;  // by the thresholds of OutcomeThresholds
 };
 
 // Time a flight has after its time limit to land before the motors stop.
@@ -95,6 +124,7 @@ class SimFlight {
   plant::MomavPlant& plant() { return *plant_; }
   SimPoseSource& pose_source() { return *pose_; }
   SimMocapPoseSource* mocap_pose_source() { return mocap_.get(); }  // null unless use_mocap
+  const SimMocapPoseSource* mocap_pose_source() const { return mocap_.get(); }
   FlightLoop& loop() { return stack_->loop(); }
   FlightLog& log() { return log_; }
   const Airframe& airframe() const { return stack_->airframe(); }
@@ -106,7 +136,12 @@ class SimFlight {
   OperatorLogic* operator_logic() { return stack_->operator_logic(); }
   // Arming, take-off, landing, link losses (ground truth from the contact model).
   FlightOutcome outcome() const;
+  // The truth about the flight (above), with the thresholds of the outcome.
+  GroundTruth ground_truth(const OutcomeThresholds& t = {}) const;
   const std::vector<InjectedFailure>& injected() const { return o_.inject; }
+  const std::vector<Injection>& injections() const { return o_.injections; }
+  const FaultyI2cBus& faulty_bus() const { return *faulty_bus_; }
+  SimReceiver* receiver() { return receiver_.get(); }  // null unless remote_script
   // After a detected failure (airframe file's flight: setpoint_relaxation:).
   const SetpointRelaxation& setpoint_relaxation() const { return stack_->setpoint_relaxation(); }
 
@@ -116,13 +151,23 @@ class SimFlight {
   hw::HardwareConfig hw_;
   const SetpointSource& sp_;
   std::unique_ptr<plant::MomavPlant> plant_;
+  std::unique_ptr<FaultyI2cBus> faulty_bus_;  // between the plant's bus and the link: i2c-error injections
   std::unique_ptr<hw::MomavLink> link_;
+  std::unique_ptr<SimReceiver> receiver_;
+  std::unique_ptr<SteppedSetpoints> stepped_;
+  std::vector<Injection> signals_;  // signal injections not yet delivered
   std::unique_ptr<SimPoseSource> pose_;
   std::unique_ptr<SimMocapPoseSource> mocap_;
   FlightLog log_;
   std::unique_ptr<TakeoffLandingSetpoints> grounded_;
   std::unique_ptr<VehicleStack> stack_;  // the drone's flight software (flight/vehicle_stack.hpp)
   long ticks_ = 0;
+  // Ground truth per armed tick (record_truth).
+  void record_truth(double t_s);
+  double truth_max_p_ = 0, truth_max_r_deg_ = 0, p_over_since_ = -1, r_over_since_ = -1;
+  double p_over_longest_ = 0, r_over_longest_ = 0;
+  double first_armed_z_ = 0, last_armed_z_ = 0, last_armed_t_ = -1;
+  bool truth_armed_ = false;
 };
 
 }  // namespace momav

@@ -2,6 +2,7 @@
 #include "simulation/sim_mocap_pose_source.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace momav {
 
@@ -12,6 +13,12 @@ SimMocapPoseSource::SimMocapPoseSource(const plant::MomavPlant& plant, const pla
   natnet_.y_up = false;  // Motive streams Z up (operator-interface.md)
   frame_.rigid_body_count = 1;
   frame_.rigid_bodies[0].id = natnet_.rigid_body_id;
+}
+
+bool SimMocapPoseSource::add_fault(const Injection& f) {
+  if (!is_pose_fault(f.kind) || n_faults_ == kMaxFaults) return false;
+  faults_[std::size_t(n_faults_++)] = ScheduledFault{f};
+  return true;
 }
 
 bool SimMocapPoseSource::poll(PoseSample& out) {
@@ -64,6 +71,47 @@ bool SimMocapPoseSource::poll(PoseSample& out) {
     b.tracking_valid = f.tracking_valid;
     frame_.frame_number = std::int32_t(f.frame_number);
     frame_.timestamp_s = f.exposure_s;
+    bool withheld = false, changed = false;
+    for (int k = 0; k < n_faults_; ++k) {
+      ScheduledFault& sf = faults_[std::size_t(k)];
+      const Injection& inj = sf.f;
+      if (now + 1e-12 < inj.at_s) continue;
+      switch (inj.kind) {
+        case InjectionKind::PoseLoss:
+          if (inj.active(now)) withheld = true;
+          break;
+        case InjectionKind::PoseFreeze:
+          if (!inj.active(now)) break;
+          if (!sf.have_frozen) {
+            sf.have_frozen = true;
+            sf.frozen_timestamp_s = have_last_ ? last_timestamp_s_ : frame_.timestamp_s;
+            sf.frozen_frame_number = have_last_ ? last_frame_number_ : frame_.frame_number;
+          }
+          frame_.timestamp_s = sf.frozen_timestamp_s;
+          frame_.frame_number = sf.frozen_frame_number;
+          changed = true;
+          break;
+        case InjectionKind::PoseNan:
+          if (sf.done || !f.tracking_valid) break;
+          sf.done = changed = true;
+          if (inj.nan_quaternion) b.qw = std::numeric_limits<float>::quiet_NaN();
+          else b.z = std::numeric_limits<float>::quiet_NaN();
+          break;
+        case InjectionKind::PoseJump:
+          if (sf.done || !f.tracking_valid) break;
+          sf.done = changed = true;
+          b.x += float(inj.offset_m.x());
+          b.y += float(inj.offset_m.y());
+          b.z += float(inj.offset_m.z());
+          break;
+        default: break;
+      }
+    }
+    if (withheld || changed) ++faulted_;
+    if (withheld) continue;
+    last_timestamp_s_ = frame_.timestamp_s;
+    last_frame_number_ = frame_.frame_number;
+    have_last_ = true;
     const int n = natnet::encode_frame(frame_, natnet_.version, packet_.data(), int(packet_.size()));
     if (n <= 0) continue;
     PoseSample s;

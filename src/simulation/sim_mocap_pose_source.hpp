@@ -7,12 +7,18 @@
 // jitter) has passed; a dropped frame never arrives; an occluded one arrives
 // with tracking-valid false and is not a pose update. No allocation after
 // construction.
+//
+// Pose faults (simulation/fault_injection.hpp) enter in those frames, before
+// they are encoded: one frame with a NaN position or quaternion, one frame
+// off by a jump, frames that keep their timestamp and frame number (a
+// stalled Motive clock, the pose itself still current), no frames at all.
 #include <array>
 
 #include "flight/pose_input/natnet_pose_source.hpp"
 #include "flight/pose_input/pose_source.hpp"
 #include "plant/mocap_model.hpp"
 #include "plant/momav_plant.hpp"
+#include "simulation/fault_injection.hpp"
 
 namespace momav {
 
@@ -24,6 +30,10 @@ class SimMocapPoseSource final : public PoseSource {
   bool poll(PoseSample& out) override;
   const char* name() const override { return "sim-natnet"; }
   bool frozen = false;  // the stream stops (no frame arrives): tests of the stale-pose failsafe
+  static constexpr int kMaxFaults = 16;
+  // A pose-nan, pose-jump, pose-freeze or pose-loss injection; false for another kind or when kMaxFaults are given.
+  bool add_fault(const Injection& f);
+  long frames_faulted() const { return faulted_; }  // frames changed or withheld by a pose fault
 
   const plant::MocapModel& model() const { return model_; }
   long frames_captured() const { return captured_; }
@@ -43,7 +53,19 @@ class SimMocapPoseSource final : public PoseSource {
   Eigen::Quaterniond q_prev_ = Eigen::Quaterniond::Identity();
   std::array<std::uint8_t, 4096> packet_{};
   natnet::Frame frame_{}, scratch_{};
-  long captured_ = 0, dropped_ = 0, untracked_ = 0, delivered_ = 0;
+  long captured_ = 0, dropped_ = 0, untracked_ = 0, delivered_ = 0, faulted_ = 0;
+  struct ScheduledFault {
+    Injection f;
+    bool done = false;  // one-frame faults: applied
+    bool have_frozen = false;
+    double frozen_timestamp_s = 0;
+    std::int32_t frozen_frame_number = 0;
+  };
+  std::array<ScheduledFault, kMaxFaults> faults_{};
+  int n_faults_ = 0;
+  double last_timestamp_s_ = 0;
+  std::int32_t last_frame_number_ = 0;
+  bool have_last_ = false;
 };
 
 }  // namespace momav
