@@ -2,16 +2,13 @@
 #include "simulation/robustness_bench.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <mutex>
 
 #include "flight/pose_controller.hpp"
 #include "io/errors.hpp"
 #include "io/interrupt.hpp"
-#include "io/progress.hpp"
-#include "io/worker_threads.hpp"
+#include "simulation/flight_queue.hpp"
 
 namespace momav {
 
@@ -131,30 +128,10 @@ std::vector<RobustnessLevelResult> run_robustness_bench(const std::vector<Robust
                                                         int jobs) {
   const std::size_t n_jobs = grid.size() * std::size_t(flights);
   std::vector<RobustnessOutcome> outcomes(n_jobs);
-  std::atomic<std::size_t> next{0};
-  std::mutex err_mutex;
-  std::string error;
-  io::Progress progress("bench robustness: flights", n_jobs);
-  auto worker = [&] {
-    for (;;) {
-      if (io::interrupted()) return;
-      const std::size_t j = next.fetch_add(1);
-      if (j >= n_jobs) return;
-      try {
-        outcomes[j] = fly_robustness(grid[j / flights], s, seed + unsigned(j % flights));
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(err_mutex);
-        if (error.empty()) error = e.what();
-        next = n_jobs;
-        return;
-      }
-      progress.advance();
-    }
-  };
-  io::run_workers(std::min<int>(jobs, int(n_jobs)), worker);
+  run_flight_queue(n_jobs, jobs, "bench robustness: flights", [&](std::size_t j) {
+    outcomes[j] = fly_robustness(grid[j / flights], s, seed + unsigned(j % flights));
+  });
   io::throw_if_interrupted();
-  if (!error.empty()) throw InputError(error);
-  progress.finish();
   std::vector<RobustnessLevelResult> res;
   for (std::size_t L = 0; L < grid.size(); ++L) res.push_back(sum_level(grid[L], &outcomes[L * flights], flights));
   return res;

@@ -205,6 +205,13 @@ void SimFlight::run(const std::function<void(double)>& on_tick) {
                                                 std::chrono::duration<double>(plant_->time_s())));
   }
   stack_->loop().shutdown();
+  if (o_.fall_after_cut && plant_->ground() && !stack_->loop().arming().armed()) {
+    // The loop has stopped talking to the boards: the motor board's own failsafe stops the ESCs.
+    for (double t_end = plant_->time_s() + 5.0; plant_->time_s() < t_end;) {
+      if (plant_->ground()->legs_in_contact() > 0 && plant_->state().velocity_m_s.norm() < 0.01) break;
+      plant_->advance(dt);
+    }
+  }
   // Error statistics over the trajectory itself, not the take-off and landing around it.
   if (grounded_ && stack_->loop().first_armed_time_s() >= 0) {
     const double t0 = stack_->loop().first_armed_time_s();

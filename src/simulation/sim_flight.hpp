@@ -91,6 +91,10 @@ struct SimFlightOptions {
   // signal:NAME injections: true = raise() the signal in this process (its handlers must be
   // installed: io::install_flight_signal_handlers); false = io::raise_flight_signal (tests).
   bool signals_to_process = false;
+  // After the loop has ended with the drone off the ground (motors cut in the air), let the plant
+  // fall on until it rests (at most 5 s), so the ground truth has the real impact (the outcome is
+  // unchanged: it judges a cut by its height). false: the simulation stops where the loop ended.
+  bool fall_after_cut = false;
 };
 
 // What the simulated drone really did, from the plant's state and contact model rather than
