@@ -160,6 +160,11 @@ TEST(CmdFlyInject, RadioFaultsThroughTheReceiverBytes) {
   const Flown clean = fly("--remote-script " + script + " --inject signal:PIPE@3", "inject_radio_clean");
   expect_honest(clean, "clean radio");
   EXPECT_EQ(clean.j["outcome"], "landed");
+  // SIGHUP with a transmitter: the operator still has the drone, the flight goes on to the script's end.
+  const Flown hup = fly("--remote-script " + script + " --inject signal:HUP@5", "inject_radio_hup");
+  expect_honest(hup, "SIGHUP with a transmitter");
+  EXPECT_EQ(hup.j["outcome"], "landed");
+  EXPECT_NEAR(hup.log.last_t_s, clean.log.last_t_s, 0.05);
   const Flown loss = fly("--remote-script " + script + " --inject radio-loss:1.5@5", "inject_radio_loss");
   expect_honest(loss, "radio-loss");
   EXPECT_EQ(loss.j["link_losses"], 1);
@@ -196,7 +201,9 @@ TEST(CmdFlyInject, SignalsAtSimulatedTimesThroughTheProcessHandlers) {
     const Flown twice =
         fly(std::string(kHold) + "--inject signal:" + sig + "@4 --inject signal:" + sig + "@4.3", "inject_sig_twice");
     expect_honest(twice, sig + " twice");
-    EXPECT_TRUE(twice.status == 130 || twice.status == 4) << sig << twice.status;
+    // The second cuts the motors 0.3 s into the landing, still about 1 m up: a crash by the truth, exit 4.
+    EXPECT_TRUE(twice.j["simulation"]["injections"]["ground_truth"]["crashed"].get<bool>()) << sig;
+    EXPECT_EQ(twice.status, 4) << sig;
   }
 }
 
