@@ -107,7 +107,8 @@ Injection draw_fault(InjectionKind kind, double t_s, std::mt19937_64& rng, int a
 // remote file's smoothing (remote_input.hpp), one step per frame: then the switch disarms in the air.
 bool arm_switch_reads_down(const Injection& f, const RemoteConfig& rc) {
   double v = 1.0;
-  for (double t = 0; t < f.duration_s; t += rc.frame_period_s) {
+  // The first held frame may come up to a frame period after the fault starts.
+  for (double t = rc.frame_period_s; t < f.duration_s; t += rc.frame_period_s) {
     const double d = f.value - v;
     v += (std::abs(d) > rc.smooth_threshold ? rc.smooth_fast : rc.smooth_slow) * d;
     if (v < 0.5) return true;
