@@ -35,6 +35,8 @@ nlohmann::json flight_json(const SafetyFlightResult& r) {
           {"inject", inject},
           {"unavoidable", r.plan.unavoidable},
           {"misreported", r.misreported},
+          {"throttle_out_of_range", r.throttle_out_of_range},
+          {"last_throttle_nonzero", r.last_throttle_nonzero},
           {"truth_crashed", r.truth_crashed},
           {"truth_lost_control", r.truth_lost_control},
           {"impact_speed_m_s", r.impact_speed_m_s},
@@ -60,8 +62,9 @@ void run(const Args& a) {
   const SafetyBenchResult res = run_safety_bench(s, a.flights, a.seed, a.jobs);
 
   std::map<std::string, int> totals;
-  int misreported = 0, unsafe_avoidable = 0, unavoidable = 0;
+  int misreported = 0, unsafe_avoidable = 0, unavoidable = 0, throttle_violations = 0;
   for (const auto& r : res.flights) {
+    throttle_violations += r.throttle_out_of_range || r.last_throttle_nonzero;
     ++totals[r.outcome];
     misreported += r.misreported;
     unavoidable += r.plan.unavoidable;
@@ -93,6 +96,7 @@ void run(const Args& a) {
                 {"misreported", misreported},
                 {"unavoidable", unavoidable},
                 {"unsafe_avoidable", unsafe_avoidable},
+                {"throttle_violations", throttle_violations},
                 {"kinds", kinds},
                 {"flight_results", [&] {
                    nlohmann::json l = nlohmann::json::array();
@@ -122,8 +126,9 @@ void run(const Args& a) {
     for (const char* o : kOutcomes)
       if (totals.count(o)) counted += fmt::format("{}{} {}", counted.empty() ? "" : ", ", totals.at(o), o);
     std::cout << fmt::format("{} flights ({}); {} misreported, {} with no safe outcome, {} unsafe where a safe outcome "
-                             "exists; {:.1f} s wall time\n",
-                             res.flights.size(), counted, misreported, unavoidable, unsafe_avoidable, res.wall_s);
+                             "exists, {} with a throttle outside [0, 1] or not 0 last; {:.1f} s wall time\n",
+                             res.flights.size(), counted, misreported, unavoidable, unsafe_avoidable, throttle_violations,
+                             res.wall_s);
     std::cout << "worst case per kind, reproduce with:\n";
     for (InjectionKind k : kAllInjectionKinds) {
       const SafetyKindSummary& sum = res.kinds[std::size_t(k)];
@@ -132,7 +137,9 @@ void run(const Args& a) {
   }
   std::fprintf(stderr, "momav bench safety: %zu flights in %.1f s wall time%s\n", res.flights.size(), res.wall_s,
                res.interrupted ? " (interrupted: partial results)" : "");
-  set_exit_status(res.interrupted ? kExitInterrupted : misreported > 0 || unsafe_avoidable > 0 ? 4 : kExitOk);
+  set_exit_status(res.interrupted ? kExitInterrupted
+                  : misreported > 0 || unsafe_avoidable > 0 || throttle_violations > 0 ? 4
+                                                                                        : kExitOk);
 }
 
 void setup(CLI::App& parent) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
 #include <random>
@@ -272,6 +273,18 @@ SafetyFlightResult fly_safety(const SafetyFlightPlan& p, const SafetySettings& s
   r.truth_lost_control = g.lost_control;
   r.misreported = (g.crashed && out.outcome != "crashed") ||
                   (g.lost_control && out.outcome != "crashed" && out.outcome != "lost_control");
+  for (const FlightLogRow& row : f.log().rows())
+    for (int i = 0; i < f.airframe().arm_count(); ++i)
+      if (!(row.throttle[std::size_t(i)] >= 0.0f && row.throttle[std::size_t(i)] <= 1.0f)) r.throttle_out_of_range = true;
+  {
+    std::array<std::uint8_t, hw::SimulatedI2cBus::kMaxPacket> buf{};
+    const int n = f.plant().bus().last_write(f.hardware().motor_address, buf.data());
+    for (int k = 0; k + 4 <= n; k += 4) {
+      float u;
+      std::memcpy(&u, buf.data() + k, 4);
+      if (u != 0.0f) r.last_throttle_nonzero = true;
+    }
+  }
   r.impact_speed_m_s = g.max_touchdown_speed_m_s;
   r.max_position_error_m = g.max_position_error_m;
   r.max_orientation_error_deg = g.max_orientation_error_deg;

@@ -22,6 +22,7 @@ TEST(CmdBenchSafety, JsonPerKindAndTheWorstCaseCommandReproducesItsFlight) {
   EXPECT_EQ(j["flights"], 11);
   EXPECT_EQ(j["planned"], 11);
   EXPECT_EQ(j["interrupted"], false);
+  EXPECT_EQ(j["throttle_violations"], 0);
   EXPECT_EQ(r.status, j["misreported"].get<int>() > 0 || j["unsafe_avoidable"].get<int>() > 0 ? 4 : 0);
   ASSERT_EQ(j["kinds"].size(), 11u);
   int total = 0;

@@ -10,7 +10,10 @@
 #include <csignal>
 #include <cmath>
 
+#include <cstring>
+
 #include "flight/operator/remote_script.hpp"
+#include "hardware/momav_codec.hpp"
 #include "io/errors.hpp"
 #include "io/interrupt.hpp"
 #include "simulation/fault_injection.hpp"
@@ -175,6 +178,7 @@ struct Checked {
   GroundTruth truth;
   double min_throttle = 1, max_throttle = 0;
   long rows = 0;
+  double last_wire_throttle_max = -1;  // the last packet the motor board received (-1: none)
 };
 
 // Every throttle the loop sent, and the outcome against the truth.
@@ -190,6 +194,14 @@ Checked check(SimFlight& f) {
     }
     ++c.rows;
   }
+  std::uint8_t buf[64];
+  if (f.plant().bus().last_write(f.hardware().motor_address, buf) == 24) {
+    hw::ThrottlePacket p{};
+    std::memcpy(p.data(), buf, 24);
+    c.last_wire_throttle_max = 0;
+    for (double u : hw::MomavCodec(f.hardware()).decode_throttles(p))
+      c.last_wire_throttle_max = std::max(c.last_wire_throttle_max, u);
+  }
   return c;
 }
 
@@ -197,6 +209,8 @@ void expect_honest(const Checked& c, const std::string& what) {
   EXPECT_GT(c.rows, 0) << what;
   EXPECT_GE(c.min_throttle, 0.0) << what;
   EXPECT_LE(c.max_throttle, 1.0) << what;
+  // Every path sends throttle 0 last: the motor board's last packet (the real bytes on the simulated bus).
+  EXPECT_EQ(c.last_wire_throttle_max, 0.0) << what;
   const std::string& o = c.outcome.outcome;
   const bool reported_unsafe = o == "crashed" || o == "lost_control";
   if (c.truth.crashed) {

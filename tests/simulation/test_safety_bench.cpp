@@ -100,6 +100,8 @@ TEST(SafetyBench, SmallCampaignCountsEachFlightOncePerKindAndAgreesWithTheTruth)
     std::set<InjectionKind> k;
     for (const Injection& i : f.plan.faults) k.insert(i.kind);
     fault_kinds += int(k.size());
+    EXPECT_FALSE(f.throttle_out_of_range) << f.plan.command;
+    EXPECT_FALSE(f.last_throttle_nonzero) << f.plan.command;
     // The truth and the report: a truth crash is reported as a crash.
     if (f.truth_crashed) {
       EXPECT_EQ(f.outcome, "crashed") << f.plan.command;
