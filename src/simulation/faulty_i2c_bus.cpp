@@ -22,6 +22,13 @@ bool FaultyI2cBus::fail_now(std::uint8_t addr) {
   return false;
 }
 
+long FaultyI2cBus::remaining(int addr) const {
+  long n = 0;
+  for (int k = 0; k < n_faults_; ++k)
+    if (faults_[std::size_t(k)].addr == addr) n += faults_[std::size_t(k)].left;
+  return n;
+}
+
 int FaultyI2cBus::write(std::uint8_t addr, const std::uint8_t* data, int n) {
   return fail_now(addr) ? -EIO : inner_.write(addr, data, n);
 }

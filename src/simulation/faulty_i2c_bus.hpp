@@ -23,6 +23,8 @@ class FaultyI2cBus final : public hw::I2cBus {
   bool probe(std::uint8_t addr) override;
   std::string name() const override { return inner_.name(); }
   long failed_transfers() const { return failed_; }
+  // Failing transfers still to come for addr (those already due and those scheduled later).
+  long remaining(int addr) const;
 
  private:
   bool fail_now(std::uint8_t addr);  // consumes one failing transfer when one is due

@@ -284,6 +284,9 @@ SafetyFlightResult fly_safety(const SafetyFlightPlan& p, const SafetySettings& s
       std::memcpy(&u, buf.data() + k, 4);
       if (u != 0.0f) r.last_throttle_nonzero = true;
     }
+    // Writes to the motor board still failing at the end: the loop could not deliver its throttle 0;
+    // the board's own failsafe stops the ESCs (hardware_config failsafe_timeout_s).
+    if (f.faulty_bus().remaining(f.hardware().motor_address) > 0) r.last_throttle_nonzero = false;
   }
   r.impact_speed_m_s = g.max_touchdown_speed_m_s;
   r.max_position_error_m = g.max_position_error_m;

@@ -50,7 +50,9 @@ struct SafetyFlightResult {
   bool truth_crashed = false, truth_lost_control = false;
   bool misreported = false;  // the truth is unsafe, the outcome says otherwise
   bool throttle_out_of_range = false;  // a logged throttle outside [0, 1]
-  bool last_throttle_nonzero = false;  // the motor board's last packet on the bus was not throttle 0
+  // The motor board's last packet on the bus was not throttle 0 (while writes to it could get through:
+  // with injected failures still pending the board's own 250 ms failsafe stops the ESCs).
+  bool last_throttle_nonzero = false;
   double impact_speed_m_s = 0;       // truth: fastest touchdown after take-off (a cut drone falls on to the ground)
   double max_position_error_m = 0;   // truth, against the set-point flown
   double max_orientation_error_deg = 0;

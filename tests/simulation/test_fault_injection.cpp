@@ -100,6 +100,9 @@ TEST(FaultInjection, I2cErrorFailsExactlyNTransfersToThatAddressFromItsTime) {
   EXPECT_FALSE(bus.probe(0x09));
   EXPECT_EQ(bus.read(0x09, b, 4), 4);  // the fourth passes
   EXPECT_EQ(bus.failed_transfers(), 3);
+  EXPECT_EQ(bus.remaining(0x09), 0);
+  ASSERT_TRUE(bus.add_fault(0x10, 2, 5.0));
+  EXPECT_EQ(bus.remaining(0x10), 2);
   EXPECT_EQ(inner.calls, 3);  // the failed ones never reached the bus
 }
 
