@@ -52,7 +52,6 @@ const std::vector<CommandHelp>& command_help_table() {
        "docs/allocator.md"},
       {"fly",
        {"momav fly --sim --fast --trajectory orientation-sweep --log f.csv && momav plot f.csv",
-        "momav fly --sim --fast --trajectory hold --inject pose-jump:0,0,-0.1@4 --inject signal:INT@6 --json",
         "momav fly --bus /dev/i2c-1 --remote /dev/ttyUSB0 --airframe momav"},
        "docs/flight.md"},
       {"remote", {"momav remote --device /dev/ttyUSB0"}, "docs/flight.md"},

@@ -206,11 +206,10 @@ SafetyFlightPlan plan_safety_flight(const SafetySettings& s, unsigned seed, int 
     t_lo = a + 0.5;
     t_hi = b;
   }
-  double t = t_lo + (t_hi - t_lo) * u(rng), end = 0;
+  double t = t_lo + (t_hi - t_lo) * u(rng);
   for (std::size_t j = 0; j < kinds.size(); ++j) {
     if (j > 0) t += 5.0 * u(rng);
     const Injection f = draw_fault(kinds[j], t, rng, af.airframe.arm_count(), rc, hw);
-    end = std::max(end, f.at_s + f.duration_s);
     p.faults.push_back(f);
     if (f.kind == InjectionKind::RadioChannel && f.channel == rc.channel[kRcArm] && arm_switch_reads_down(f, rc))
       p.unavoidable = true;
@@ -219,7 +218,6 @@ SafetyFlightPlan plan_safety_flight(const SafetySettings& s, unsigned seed, int 
       p.unavoidable = true;
   }
   // Trajectory flights fly their set-points to the end (then land); radio flights the script's end.
-  (void)end;
   p.duration_s = 0;
   p.command = "momav fly --sim --fast";
   if (s.airframe != "momav") p.command += " --airframe " + s.airframe;
