@@ -79,7 +79,8 @@ TEST(CmdBenchSafety, CtrlCStopsWithPartialResultsMarked) {
     std::ofstream sh(dir + "/run.sh");
     sh << "'" << MOMAV_EXE << "' bench safety --flights 400 --json --out " << dir << " >" << dir << "/out 2>" << dir
        << "/err &\npid=$!\n"
-       << "for i in $(seq 1 300); do grep -q '(3/' " << dir << "/err 2>/dev/null && break; sleep 0.1; done\n"
+       << "for i in $(seq 1 300); do grep -qE '\\(([3-9]|[1-9][0-9]+)/' " << dir
+       << "/err 2>/dev/null && break; sleep 0.1; done\n"
        << "kill -INT $pid\nwait $pid\necho $? >" << dir << "/rc\n";
   }
   ASSERT_EQ(std::system(("sh " + dir + "/run.sh").c_str()), 0);
