@@ -1,6 +1,7 @@
 #include "simulation/fault_injection.hpp"
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
@@ -26,9 +27,11 @@ bool parse_number(const std::string& s, double& x) {
 
 bool parse_integer(const std::string& s, long& x) {
   if (s.empty() || !std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  const bool hex = s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X');
   char* end = nullptr;
-  x = std::strtol(s.c_str(), &end, 0);  // decimal or 0x hex
-  return *end == 0;
+  errno = 0;
+  x = std::strtol(s.c_str() + (hex ? 2 : 0), &end, hex ? 16 : 10);  // decimal, or hex after 0x
+  return *end == 0 && errno == 0 && std::isxdigit(static_cast<unsigned char>(s[hex ? 2 : 0]));
 }
 
 struct SignalName {

@@ -38,6 +38,9 @@ TEST(FaultInjection, EveryKindParsesAndFormatsBackToItself) {
   const Injection i = parse_injection("i2c-error:0x09:3@2", 6);
   EXPECT_EQ(i.address, 9);
   EXPECT_EQ(i.count, 3);
+  EXPECT_EQ(parse_injection("i2c-error:09:1@2", 6).address, 9);  // decimal, leading zero and all
+  EXPECT_EQ(parse_injection("i2c-error:16:1@2", 6).address, 16);
+  EXPECT_EQ(parse_injection("i2c-error:0x1F:1@2", 6).address, 31);
   EXPECT_EQ(parse_injection("signal:hup@1", 6).signal, SIGHUP);
   EXPECT_EQ(parse_injection("signal:SIGPIPE@1", 6).signal, SIGPIPE);
   EXPECT_TRUE(parse_injection("pose-nan:quaternion@1", 6).nan_quaternion);
@@ -63,7 +66,7 @@ TEST(FaultInjection, BadTextNamesTheOptionAndWhatWasExpected) {
        {"motor-out:6@1", "motor:1@1", "motor-out:1", "motor-out:x@1", "arm-jam:1@-2", "arm-jam:1@nan", "pose-nan:z@1",
         "pose-jump:1,2@1", "pose-jump:1,2,3,4@1", "pose-jump:a,b,c@1", "pose-freeze@1", "pose-freeze:0@1",
         "pose-loss:-1@1", "radio-loss:inf@1", "radio-channel:16=0.5:1@1", "radio-channel:3=1.5:1@1",
-        "radio-channel:3:1@1", "i2c-error:0x80:1@1", "i2c-error:9:0@1", "i2c-error:9@1", "signal:KILL@1",
+        "radio-channel:3:1@1", "i2c-error:0x80:1@1", "i2c-error:9:0@1", "i2c-error:0x:1@1", "i2c-error:0x-1:1@1", "i2c-error:9@1", "signal:KILL@1",
         "signal@1", "setpoint-step:0,0,1e9@1", "@1", ""}) {
     try {
       parse_injection(bad, 6);
