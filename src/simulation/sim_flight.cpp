@@ -160,15 +160,18 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   vo.remote = radio ? o.remote : nullptr;
   vo.radio = radio;
   stack_ = std::make_unique<VehicleStack>(airframe_, hw_, *link_, pose, *flown, log_, vo);
-  log_.reserve(std::size_t((limit + kLandingBudgetS) * vo.loop.rate_hz) + 16);
+  // Without a given duration the limit counts from arming (run()), so a late arming (no pose yet) can
+  // nearly double the flight.
+  const double rows_s = o.max_duration_s > 0 ? limit : 2.0 * limit;
+  log_.reserve(std::size_t((rows_s + kLandingBudgetS) * vo.loop.rate_hz) + 16);
 }
 
 SimFlight::~SimFlight() = default;
 
 void SimFlight::run(const std::function<void(double)>& on_tick) {
   const double dt = 1.0 / o_.loop.rate_hz;
-  const double limit =
-      o_.max_duration_s > 0 ? o_.max_duration_s : (grounded_ ? grounded_->duration_s() : sp_.duration_s()) + 1.0;
+  const double flown_s = (grounded_ ? grounded_->duration_s() : sp_.duration_s()) + 1.0;
+  double limit = o_.max_duration_s > 0 ? o_.max_duration_s : flown_s;
   const auto wall0 = std::chrono::steady_clock::now();
   if (!stack_->loop().start(plant_->time_s())) {
     stack_->loop().shutdown();
@@ -179,6 +182,9 @@ void SimFlight::run(const std::function<void(double)>& on_tick) {
   bool landing_requested = false;
   for (;;) {
     const double t = plant_->time_s();
+    // No duration given: the set-points are flown from arming, so their end (+ 1 s) counts from there.
+    if (!(o_.max_duration_s > 0) && !landing_requested && stack_->loop().first_armed_time_s() > 0)
+      limit = stack_->loop().first_armed_time_s() + flown_s;
     // Flights started in the air (library tests) end at their limit where they are, as before.
     if (t >= limit && !landing_requested && o_.start_on_ground) {
       landing_requested = true;

@@ -451,3 +451,25 @@ TEST(FaultFlights, FaultsThatCannotEnterAreBadInput) {
 
 }  // namespace
 }  // namespace momav
+
+namespace momav {
+namespace {
+
+// No motion capture for the first 3 s: the drone cannot arm until frames come; the set-points are
+// then flown in full from arming (the time limit counts from there), not cut short by a landing.
+TEST(FaultFlights, LateArmingStillFliesTheWholeTrajectory) {
+  HoldFlight late({"pose-loss:3@0"});
+  const Checked c = late.run();
+  expect_honest(c, "late arming");
+  ASSERT_TRUE(c.outcome.armed_at_s.has_value());
+  EXPECT_GE(*c.outcome.armed_at_s, 3.0 - 1e-6);
+  EXPECT_EQ(c.outcome.outcome, "completed");
+  HoldFlight on_time({});
+  const Checked d = on_time.run();
+  // The same flight, 3 s later.
+  EXPECT_NEAR(late.f->log().rows().back().t_s - *c.outcome.armed_at_s,
+              on_time.f->log().rows().back().t_s - *d.outcome.armed_at_s, 0.1);
+}
+
+}  // namespace
+}  // namespace momav
