@@ -83,7 +83,9 @@ void run(const Args& a) {
                        {"outcomes", outcomes},
                        {"misreported", sum.misreported},
                        {"unavoidable", sum.unavoidable},
-                       {"worst", sum.worst < 0 ? nlohmann::json(nullptr) : flight_json(res.flights[std::size_t(sum.worst)])}});
+                       {"worst", sum.worst < 0 ? nlohmann::json(nullptr) : flight_json(res.flights[std::size_t(sum.worst)])},
+                       {"worst_alone", sum.worst_alone < 0 ? nlohmann::json(nullptr)
+                                                           : flight_json(res.flights[std::size_t(sum.worst_alone)])}});
     }
     nlohmann::json all;
     for (const char* o : kOutcomes) all[o] = totals.count(o) ? totals.at(o) : 0;
@@ -111,13 +113,14 @@ void run(const Args& a) {
     for (InjectionKind k : kAllInjectionKinds) {
       const SafetyKindSummary& sum = res.kinds[std::size_t(k)];
       const auto n = [&](const char* o) { return sum.outcomes.count(o) ? sum.outcomes.at(o) : 0; };
-      std::string worst = "-";
-      if (sum.worst >= 0) {
-        const SafetyFlightResult& w = res.flights[std::size_t(sum.worst)];
-        worst = fmt::format("{}{}, impact {:.2f} m/s, motors stopped at {:.2f} m, error {:.2f} m", w.outcome,
-                            w.misreported ? " (MISREPORTED)" : "", w.impact_speed_m_s, w.motors_stopped_height_m,
-                            w.max_position_error_m);
-      }
+      const auto describe = [&](int i) {
+        if (i < 0) return std::string("-");
+        const SafetyFlightResult& w = res.flights[std::size_t(i)];
+        return fmt::format("{}{} ({:.2f} m/s, stopped at {:.2f} m, error {:.2f} m)", w.outcome,
+                           w.misreported ? " MISREPORTED" : "", w.impact_speed_m_s, w.motors_stopped_height_m,
+                           w.max_position_error_m);
+      };
+      const std::string worst = describe(sum.worst) + "; alone: " + describe(sum.worst_alone);
       std::cout << fmt::format("{:<14} {:>7} | {:>9} {:>6} {:>8} {:>7} {:>7} {:>7} | {:>5} {:>5} | {}\n", to_string(k),
                                sum.flights, n("completed"), n("landed"), n("failsafe_landed"), n("crashed"),
                                n("lost_control"), n("aborted"), sum.misreported, sum.unavoidable, worst);
@@ -129,10 +132,12 @@ void run(const Args& a) {
                              "exists, {} with a throttle outside [0, 1] or not 0 last; {:.1f} s wall time\n",
                              res.flights.size(), counted, misreported, unavoidable, unsafe_avoidable, throttle_violations,
                              res.wall_s);
-    std::cout << "worst case per kind, reproduce with:\n";
+    std::cout << "worst case per kind (and alone, when another), reproduce with:\n";
     for (InjectionKind k : kAllInjectionKinds) {
       const SafetyKindSummary& sum = res.kinds[std::size_t(k)];
       if (sum.worst >= 0) std::cout << fmt::format("  {:<14} {}\n", to_string(k), res.flights[std::size_t(sum.worst)].plan.command);
+      if (sum.worst_alone >= 0 && sum.worst_alone != sum.worst)
+        std::cout << fmt::format("  {:<14} {}\n", "  alone", res.flights[std::size_t(sum.worst_alone)].plan.command);
     }
   }
   std::fprintf(stderr, "momav bench safety: %zu flights in %.1f s wall time%s\n", res.flights.size(), res.wall_s,

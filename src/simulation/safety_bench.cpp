@@ -350,6 +350,9 @@ SafetyBenchResult run_safety_bench(const SafetySettings& s, int flights, unsigne
       sum.misreported += r.misreported;
       sum.unavoidable += r.plan.unavoidable;
       if (sum.worst < 0 || worse_than(r, res.flights[std::size_t(sum.worst)])) sum.worst = idx;
+      if (r.plan.faults.size() == 1 &&
+          (sum.worst_alone < 0 || worse_than(r, res.flights[std::size_t(sum.worst_alone)])))
+        sum.worst_alone = idx;
     }
   }
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();

@@ -78,7 +78,8 @@ struct SafetyKindSummary {
   int flights = 0;
   std::map<std::string, int> outcomes;
   int misreported = 0, unavoidable = 0;
-  int worst = -1;  // index into the results
+  int worst = -1;        // index into the results: the worst flight with a fault of this kind
+  int worst_alone = -1;  // ... of those where it was the only fault (-1: none)
 };
 
 struct SafetyBenchResult {

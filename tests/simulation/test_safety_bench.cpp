@@ -128,6 +128,11 @@ TEST(SafetyBench, SmallCampaignCountsEachFlightOncePerKindAndAgreesWithTheTruth)
       if (has) {
         EXPECT_FALSE(worse_than(f, r.flights[std::size_t(k.worst)])) << f.plan.command;
       }
+      if (has && f.plan.faults.size() == 1) {
+        ASSERT_GE(k.worst_alone, 0);
+        EXPECT_EQ(r.flights[std::size_t(k.worst_alone)].plan.faults.size(), 1u);
+        EXPECT_FALSE(worse_than(f, r.flights[std::size_t(k.worst_alone)])) << f.plan.command;
+      }
     }
   }
   EXPECT_EQ(kind_flights, fault_kinds);
