@@ -11,7 +11,8 @@
 #include "io/errors.hpp"
 #include "io/interrupt.hpp"
 
-namespace momav {
+namespace momav::analysis {
+using namespace momav::core;
 
 const char* to_string(WorstMetric m) { return m == WorstMetric::X1 ? "X1" : "X2"; }
 
@@ -157,4 +158,4 @@ WorstCaseResult find_worst_case(const Airframe& af, const WorstCaseOptions& opt)
   return s.best;
 }
 
-}  // namespace momav
+}  // namespace momav::analysis

@@ -13,6 +13,8 @@
 #include "simulation/safety_bench.hpp"
 
 namespace momav::cli {
+using namespace momav::flight;
+using namespace momav::simulation;
 namespace {
 
 constexpr const char* kOutcomes[] = {"completed", "landed", "failsafe_landed", "crashed", "lost_control", "aborted"};

@@ -2,7 +2,7 @@
 
 #include "io/errors.hpp"
 
-namespace momav {
+namespace momav::core {
 
 HoverObjective parse_hover_objective(const std::string& name, const std::string& option) {
   for (const HoverObjective o : {HoverObjective::LeastSquares, HoverObjective::MinMax})
@@ -39,4 +39,4 @@ MinMaxFastMethod parse_minmax_method(const std::string& name, const std::string&
 
 const char* to_string(MinMaxFastMethod m) { return m == MinMaxFastMethod::Bisection ? "bisection" : "socp"; }
 
-}  // namespace momav
+}  // namespace momav::core

@@ -24,7 +24,7 @@
 #include "flight/pose_input/state_estimator.hpp"
 #include "hardware/momav_link.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 struct FlightLoopOptions {
   double rate_hz = 250.0;
@@ -35,7 +35,7 @@ struct FlightLoopOptions {
   double watchdog_window_s = 2.0;
   bool auto_arm = false;         // arm once, as soon as allowed (simulation, tests)
   bool poll_interrupt = true;    // treat io::interrupted() as a fault (SIGINT/SIGTERM)
-  // Pose -> velocity estimation for the PID (issue 10). Difference = the
+  // Pose -> velocity estimation for the PID. Difference = the
   // PID's own differencing of successive ticks' poses (the old behaviour).
   StateEstimatorOptions estimator{};
   // Integrals only above the arming height + pose_controller.integral_min_height_m
@@ -56,7 +56,7 @@ class SetpointRelaxation;
 
 class FlightLoop {
  public:
-  FlightLoop(const Airframe& airframe, Allocator& allocator, PoseController& controller, hw::MomavLink& link,
+  FlightLoop(const core::Airframe& airframe, Allocator& allocator, PoseController& controller, hw::MomavLink& link,
              PoseSource& pose, const SetpointSource& setpoints, FlightLog& log, FlightLoopOptions options = {});
 
   // Before the first tick: probe the controllers and read their state (arm
@@ -120,7 +120,7 @@ class FlightLoop {
   Setpoint relaxed_setpoint(const Setpoint& sp, double now, double dt);  // flight_loop_relaxation.cpp
   bool relaxation_landing() const;
 
-  const Airframe& af_;
+  const core::Airframe& af_;
   Allocator& alloc_;
   PoseController& pid_;
   hw::MomavLink& link_;
@@ -160,4 +160,4 @@ class FlightLoop {
   bool hangup_seen_ = false;
 };
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-namespace momav {
+namespace momav::flight {
 
 class FlightLog;
 class FlightLoop;
@@ -70,4 +70,4 @@ void classify_outcome(FlightOutcome& r, const FlightLog& log, const OutcomeThres
 // 0 for completed and landed, 4 for crashed and lost_control, 130 for aborted, 3 for failsafe_landed.
 int outcome_exit_status(const std::string& outcome);
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -12,7 +12,8 @@
 #include "io/text_file.hpp"
 #include "io/yaml_keys.hpp"
 
-namespace momav {
+namespace momav::flight {
+using namespace momav::core;
 namespace {
 
 SetpointRelaxationConfig config_from(const YAML::Node& flight, const std::string& file) {
@@ -95,4 +96,4 @@ SetpointRelaxationConfig parse_setpoint_relaxation_config(const std::string& tex
   return parse_flight_section(doc["flight"], origin);
 }
 
-}  // namespace momav
+}  // namespace momav::flight

@@ -7,6 +7,7 @@
 #include "sizing/motor_model.hpp"
 
 namespace momav::plant {
+using namespace momav::core;
 namespace {
 const Airframe& checked(const Airframe& a, const hw::HardwareConfig& w) {
   if (a.arm_count() != w.arm_count)
@@ -46,7 +47,7 @@ MomavPlant::MomavPlant(const Airframe& airframe, const hw::HardwareConfig& wirin
   for (int i = 0; i < n_; ++i) {
     const bool rotating = airframe.arms[std::size_t(i)].kind == ArmKind::Rotating;
     arms_[i] = ArmActuator(o.arm, o.physics_step_s, rotating ? o.initial_arm_angle_rad[i] : 0.0);
-    motors_[i] = MotorModel(opts_.motor);
+    motors_[i] = SimulatedMotor(opts_.motor);
     arm_slot_[i] = {-1, 0};
   }
   for (int s = 0; s < n_; ++s) slot_of_motor_[wiring.motor_slot_arms[s]] = s;

@@ -10,7 +10,9 @@
 #include "io/errors.hpp"
 #include "plant/momav_plant.hpp"
 
-namespace momav {
+namespace momav::simulation {
+using namespace momav::core;
+
 namespace {
 
 constexpr const char* kExpected =
@@ -202,4 +204,4 @@ int apply_due_failures(std::vector<InjectedFailure>& failures, double t, plant::
   return n;
 }
 
-}  // namespace momav
+}  // namespace momav::simulation

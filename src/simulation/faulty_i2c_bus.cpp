@@ -2,7 +2,7 @@
 
 #include <cerrno>
 
-namespace momav {
+namespace momav::simulation {
 
 bool FaultyI2cBus::add_fault(int addr, int count, double at_s) {
   if (n_faults_ == kMaxFaults) return false;
@@ -39,4 +39,4 @@ int FaultyI2cBus::read(std::uint8_t addr, std::uint8_t* data, int n) {
 
 bool FaultyI2cBus::probe(std::uint8_t addr) { return fail_now(addr) ? false : inner_.probe(addr); }
 
-}  // namespace momav
+}  // namespace momav::simulation

@@ -8,7 +8,7 @@
 
 #include "hardware/i2c_bus.hpp"
 
-namespace momav {
+namespace momav::simulation {
 
 class FaultyI2cBus final : public hw::I2cBus {
  public:
@@ -40,4 +40,4 @@ class FaultyI2cBus final : public hw::I2cBus {
   long failed_ = 0;
 };
 
-}  // namespace momav
+}  // namespace momav::simulation

@@ -9,7 +9,7 @@
 #include "io/progress.hpp"
 #include "io/worker_threads.hpp"
 
-namespace momav {
+namespace momav::simulation {
 
 FlightQueueResult run_flight_queue(std::size_t n, int jobs, const std::string& label,
                                    const std::function<void(std::size_t)>& run_job) {
@@ -46,4 +46,4 @@ FlightQueueResult run_flight_queue(std::size_t n, int jobs, const std::string& l
   return r;
 }
 
-}  // namespace momav
+}  // namespace momav::simulation

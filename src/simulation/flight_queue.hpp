@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace momav {
+namespace momav::simulation {
 
 struct FlightQueueResult {
   std::vector<char> done;  // per job: finished before any interruption
@@ -21,4 +21,4 @@ struct FlightQueueResult {
 FlightQueueResult run_flight_queue(std::size_t n, int jobs, const std::string& progress_label,
                                    const std::function<void(std::size_t job)>& run_job);
 
-}  // namespace momav
+}  // namespace momav::simulation

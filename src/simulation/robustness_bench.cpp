@@ -10,7 +10,8 @@
 #include "io/interrupt.hpp"
 #include "simulation/flight_queue.hpp"
 
-namespace momav {
+namespace momav::simulation {
+using namespace momav::flight;
 
 std::vector<RobustnessLevel> default_robustness_grid(const std::vector<std::string>& trajectories) {
   std::vector<RobustnessLevel> g;
@@ -137,4 +138,4 @@ std::vector<RobustnessLevelResult> run_robustness_bench(const std::vector<Robust
   return res;
 }
 
-}  // namespace momav
+}  // namespace momav::simulation

@@ -20,7 +20,9 @@
 #include "simulation/mocap_settings.hpp"
 #include "simulation/sim_flight.hpp"
 
-namespace momav {
+namespace momav::simulation {
+using namespace momav::core;
+using namespace momav::flight;
 namespace {
 
 constexpr const char* kHardware = "configs/hardware/momav.yaml";
@@ -359,4 +361,4 @@ SafetyBenchResult run_safety_bench(const SafetySettings& s, int flights, unsigne
   return res;
 }
 
-}  // namespace momav
+}  // namespace momav::simulation

@@ -20,7 +20,7 @@
 #include "flight/operator/remote_script.hpp"
 #include "simulation/fault_injection.hpp"
 
-namespace momav {
+namespace momav::simulation {
 
 struct SafetySettings {
   std::string airframe = "momav";
@@ -67,12 +67,12 @@ SafetyFlightResult fly_safety(const SafetyFlightPlan& plan, const SafetySettings
 
 // The transmitter script of a radio flight of `trajectory`: switch down, arm at 1 s, z stick full
 // (0.8 m) at 2 s, the trajectory's run switch at 5 s, held to the trajectory's end.
-RemoteScript safety_radio_script(const std::string& trajectory);
+flight::RemoteScript safety_radio_script(const std::string& trajectory);
 std::string safety_radio_script_path(const std::string& dir, const std::string& trajectory);
 // Writes every trajectory's script to script_dir (atomically).
 void write_safety_radio_scripts(const SafetySettings& s);
 // CSV text `t_s,ch0,...,ch15,link` that load_remote_script reads back.
-std::string format_remote_script(const RemoteScript& script);
+std::string format_remote_script(const flight::RemoteScript& script);
 
 struct SafetyKindSummary {
   int flights = 0;
@@ -98,4 +98,4 @@ bool worse_than(const SafetyFlightResult& a, const SafetyFlightResult& b);
 // stderr; Ctrl-C stops with the finished flights (interrupted = true).
 SafetyBenchResult run_safety_bench(const SafetySettings& s, int flights, unsigned seed, int jobs);
 
-}  // namespace momav
+}  // namespace momav::simulation

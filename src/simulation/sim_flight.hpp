@@ -23,7 +23,7 @@
 #include "hardware/hardware_config.hpp"
 #include "plant/momav_plant.hpp"
 
-namespace momav {
+namespace momav::simulation {
 
 // Motion-capture imperfections for simulated flights (default: none).
 struct SimPoseOptions {
@@ -35,11 +35,11 @@ struct SimPoseOptions {
 
 // The model's pose as a pose source; can be frozen (stops delivering) to test
 // the stale-pose failsafe. No allocation after construction.
-class SimPoseSource final : public PoseSource {
+class SimPoseSource final : public flight::PoseSource {
  public:
   static constexpr int kMaxLatencyTicks = 64;
   SimPoseSource(const plant::MomavPlant& plant, SimPoseOptions o = {});
-  bool poll(PoseSample& out) override;
+  bool poll(flight::PoseSample& out) override;
   const char* name() const override { return "sim"; }
   bool frozen = false;
 
@@ -48,7 +48,7 @@ class SimPoseSource final : public PoseSource {
   SimPoseOptions o_;
   std::mt19937 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
-  std::array<PoseSample, kMaxLatencyTicks + 1> delay_{};
+  std::array<flight::PoseSample, kMaxLatencyTicks + 1> delay_{};
   int head_ = 0, filled_ = 0;
   std::uint64_t seq_ = 0;
 };
@@ -56,18 +56,18 @@ class SimPoseSource final : public PoseSource {
 struct SimFlightOptions {
   std::string airframe = "momav";                   // geometries/ name or path
   // The airframe file when the caller has read it already (then `airframe` is not read again).
-  std::shared_ptr<const AirframeFile> airframe_file;
+  std::shared_ptr<const core::AirframeFile> airframe_file;
   std::string hardware = "configs/hardware/momav.yaml";
   // When the airframe's arm count differs from the hardware file's slots (the
   // real drone's file: six), fly it on the file's simulation_layout
   // (hardware_config.hpp) for its arms; false: the file must match (InputError).
   bool fit_hardware_to_airframe = true;
-  AllocatorKind allocator = AllocatorKind::Sqp;
-  FlightLoopOptions loop;
+  flight::AllocatorKind allocator = flight::AllocatorKind::Sqp;
+  flight::FlightLoopOptions loop;
   plant::PlantOptions plant;
   SimPoseOptions pose;
-  // Realistic motion capture (sim/mocap_model.hpp) through the NatNet
-  // pipeline instead of `pose` (issue 10). An occlusion with a negative start
+  // Realistic motion capture (plant/mocap_model.hpp) through the NatNet
+  // pipeline instead of `pose`. An occlusion with a negative start
   // is put in the middle of the flight.
   bool use_mocap = false;
   plant::MocapOptions mocap;
@@ -78,8 +78,8 @@ struct SimFlightOptions {
   // back (takeoff_landing.hpp). false: start hovering at the first set-point.
   bool start_on_ground = false;
   // Radio operation (operator_logic.hpp): both set, they must outlive the SimFlight.
-  const RemoteConfig* remote = nullptr;
-  RadioSource* radio = nullptr;
+  const flight::RemoteConfig* remote = nullptr;
+  flight::RadioSource* radio = nullptr;
   std::vector<InjectedFailure> inject;  // failures injected into the plant at their times
   // Faults of every kind (simulation/fault_injection.hpp), each where the real one enters:
   // motor-out/arm-jam join `inject`; pose faults need use_mocap; radio faults a remote_script;
@@ -87,7 +87,7 @@ struct SimFlightOptions {
   std::vector<Injection> injections;
   // A scripted transmitter (needs `remote`, instead of `radio`): heard through a simulated
   // receiver's bytes (simulation/sim_receiver.hpp). Must outlive the SimFlight.
-  const RemoteScript* remote_script = nullptr;
+  const flight::RemoteScript* remote_script = nullptr;
   // signal:NAME injections: true = raise() the signal in this process (its handlers must be
   // installed: io::install_flight_signal_handlers); false = io::raise_flight_signal (tests).
   bool signals_to_process = false;
@@ -119,7 +119,7 @@ inline constexpr double kLandingBudgetS = 30.0;
 class SimFlight {
  public:
   // `setpoints` must outlive the SimFlight.
-  SimFlight(const SimFlightOptions& options, const SetpointSource& setpoints);
+  SimFlight(const SimFlightOptions& options, const flight::SetpointSource& setpoints);
   ~SimFlight();
   // Runs until the loop ends (trajectory complete, fault, signal) or the
   // time limit; on_tick(t) is called before every tick.
@@ -129,31 +129,31 @@ class SimFlight {
   SimPoseSource& pose_source() { return *pose_; }
   SimMocapPoseSource* mocap_pose_source() { return mocap_.get(); }  // null unless use_mocap
   const SimMocapPoseSource* mocap_pose_source() const { return mocap_.get(); }
-  FlightLoop& loop() { return stack_->loop(); }
-  FlightLog& log() { return log_; }
-  const Airframe& airframe() const { return stack_->airframe(); }
+  flight::FlightLoop& loop() { return stack_->loop(); }
+  flight::FlightLog& log() { return log_; }
+  const core::Airframe& airframe() const { return stack_->airframe(); }
   // The board layout flown: the hardware file, or its simulation_layout for the airframe's arms.
   const hw::HardwareConfig& hardware() const { return hw_; }
-  Allocator& allocator() { return stack_->allocator(); }
-  PoseController& controller() { return stack_->controller(); }
+  flight::Allocator& allocator() { return stack_->allocator(); }
+  flight::PoseController& controller() { return stack_->controller(); }
   long ticks() const { return ticks_; }
-  OperatorLogic* operator_logic() { return stack_->operator_logic(); }
+  flight::OperatorLogic* operator_logic() { return stack_->operator_logic(); }
   // Arming, take-off, landing, link losses (ground truth from the contact model).
-  FlightOutcome outcome() const;
+  flight::FlightOutcome outcome() const;
   // The truth about the flight (above), with the thresholds of the outcome.
-  GroundTruth ground_truth(const OutcomeThresholds& t = {}) const;
+  GroundTruth ground_truth(const flight::OutcomeThresholds& t = {}) const;
   const std::vector<InjectedFailure>& injected() const { return o_.inject; }
   const std::vector<Injection>& injections() const { return o_.injections; }
   const FaultyI2cBus& faulty_bus() const { return *faulty_bus_; }
   SimReceiver* receiver() { return receiver_.get(); }  // null unless remote_script
   // After a detected failure (airframe file's flight: setpoint_relaxation:).
-  const SetpointRelaxation& setpoint_relaxation() const { return stack_->setpoint_relaxation(); }
+  const flight::SetpointRelaxation& setpoint_relaxation() const { return stack_->setpoint_relaxation(); }
 
  private:
   SimFlightOptions o_;
-  FlyableAirframe airframe_;  // the plant and the stack refer to it
+  flight::FlyableAirframe airframe_;  // the plant and the stack refer to it
   hw::HardwareConfig hw_;
-  const SetpointSource& sp_;
+  const flight::SetpointSource& sp_;
   std::unique_ptr<plant::MomavPlant> plant_;
   std::unique_ptr<FaultyI2cBus> faulty_bus_;  // between the plant's bus and the link: i2c-error injections
   std::unique_ptr<hw::MomavLink> link_;
@@ -162,9 +162,9 @@ class SimFlight {
   std::vector<Injection> signals_;  // signal injections not yet delivered
   std::unique_ptr<SimPoseSource> pose_;
   std::unique_ptr<SimMocapPoseSource> mocap_;
-  FlightLog log_;
-  std::unique_ptr<TakeoffLandingSetpoints> grounded_;
-  std::unique_ptr<VehicleStack> stack_;  // the drone's flight software (flight/vehicle_stack.hpp)
+  flight::FlightLog log_;
+  std::unique_ptr<flight::TakeoffLandingSetpoints> grounded_;
+  std::unique_ptr<flight::VehicleStack> stack_;  // the drone's flight software (flight/vehicle_stack.hpp)
   long ticks_ = 0;
   // Ground truth per armed tick (record_truth).
   void record_truth(double t_s);
@@ -174,4 +174,4 @@ class SimFlight {
   bool truth_armed_ = false;
 };
 
-}  // namespace momav
+}  // namespace momav::simulation

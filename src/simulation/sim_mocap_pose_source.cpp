@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <limits>
 
-namespace momav {
+namespace momav::simulation {
+using namespace momav::flight;
 
 SimMocapPoseSource::SimMocapPoseSource(const plant::MomavPlant& plant, const plant::MocapOptions& o)
     : plant_(plant), model_(o) {
@@ -127,4 +128,4 @@ bool SimMocapPoseSource::poll(PoseSample& out) {
   return got;
 }
 
-}  // namespace momav
+}  // namespace momav::simulation

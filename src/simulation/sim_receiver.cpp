@@ -6,7 +6,9 @@
 #include "hardware/crsf_decoder.hpp"
 #include "hardware/sbus_decoder.hpp"
 
-namespace momav {
+namespace momav::simulation {
+using namespace momav::core;
+using namespace momav::flight;
 
 SimReceiver::SimReceiver(const RemoteScript& script, const RemoteConfig& c) : s_(script), c_(c), stream_(c) {}
 
@@ -65,4 +67,4 @@ void SimReceiver::send(double now, RemoteInput& in, const std::array<double, 16>
   }
 }
 
-}  // namespace momav
+}  // namespace momav::simulation

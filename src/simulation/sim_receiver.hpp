@@ -19,27 +19,27 @@
 #include "flight/operator/remote_script.hpp"
 #include "simulation/fault_injection.hpp"
 
-namespace momav {
+namespace momav::simulation {
 
-class SimReceiver final : public RadioSource {
+class SimReceiver final : public flight::RadioSource {
  public:
   static constexpr int kMaxFaults = 16;
   static constexpr double kSbusFailsafeAfterS = 1.0;
   // Both must outlive the receiver.
-  SimReceiver(const RemoteScript& script, const RemoteConfig& c);
+  SimReceiver(const flight::RemoteScript& script, const flight::RemoteConfig& c);
   // A radio-loss or radio-channel injection; false when it is another kind or kMaxFaults are given.
   bool add_fault(const Injection& f);
-  void poll(double now_s, RemoteInput& in) override;
+  void poll(double now_s, flight::RemoteInput& in) override;
   const char* name() const override { return "sim-receiver"; }
   long frames_sent() const { return frames_; }
   long bytes_sent() const { return bytes_; }
   const hw::RadioStreamDecoder& decoder() const { return stream_.decoder(); }
 
  private:
-  void send(double now_s, RemoteInput& in, const std::array<double, 16>& value, bool frame_lost, bool failsafe);
-  const RemoteScript& s_;
-  const RemoteConfig& c_;
-  ReceiverStream stream_;
+  void send(double now_s, flight::RemoteInput& in, const std::array<double, 16>& value, bool frame_lost, bool failsafe);
+  const flight::RemoteScript& s_;
+  const flight::RemoteConfig& c_;
+  flight::ReceiverStream stream_;
   std::array<Injection, kMaxFaults> faults_{};
   int n_faults_ = 0;
   std::size_t row_ = 0;
@@ -49,4 +49,4 @@ class SimReceiver final : public RadioSource {
   long frames_ = 0, bytes_ = 0;
 };
 
-}  // namespace momav
+}  // namespace momav::simulation

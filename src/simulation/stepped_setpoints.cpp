@@ -1,6 +1,8 @@
 #include "simulation/stepped_setpoints.hpp"
 
-namespace momav {
+namespace momav::simulation {
+using namespace momav::core;
+using namespace momav::flight;
 
 bool SteppedSetpoints::add_step(const Injection& f) {
   if (f.kind != InjectionKind::SetpointStep || n_ == kMaxSteps) return false;
@@ -17,4 +19,4 @@ Setpoint SteppedSetpoints::at(double t) const {
   return s;
 }
 
-}  // namespace momav
+}  // namespace momav::simulation

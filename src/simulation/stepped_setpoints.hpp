@@ -10,24 +10,24 @@
 #include "flight/setpoint_source.hpp"
 #include "simulation/fault_injection.hpp"
 
-namespace momav {
+namespace momav::simulation {
 
-class SteppedSetpoints final : public SetpointSource {
+class SteppedSetpoints final : public flight::SetpointSource {
  public:
   static constexpr int kMaxSteps = 16;
-  explicit SteppedSetpoints(const SetpointSource& inner) : inner_(inner) {}
+  explicit SteppedSetpoints(const flight::SetpointSource& inner) : inner_(inner) {}
   // A setpoint-step injection; false for another kind or when kMaxSteps are given.
   bool add_step(const Injection& f);
   // Simulated time of arming (negative: not armed yet).
   void set_armed_at(double t_s) { armed_at_s_ = t_s; }
-  Setpoint at(double t_s) const override;
+  flight::Setpoint at(double t_s) const override;
   double duration_s() const override { return inner_.duration_s(); }
 
  private:
-  const SetpointSource& inner_;
+  const flight::SetpointSource& inner_;
   std::array<Injection, kMaxSteps> steps_{};
   int n_ = 0;
   double armed_at_s_ = -1;
 };
 
-}  // namespace momav
+}  // namespace momav::simulation

@@ -9,6 +9,7 @@
 #include "render_test_maps.hpp"
 
 using namespace momav;
+using namespace momav::analysis;
 using namespace momav::render;
 
 namespace {

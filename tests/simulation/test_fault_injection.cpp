@@ -24,6 +24,9 @@
 #include "test_support.hpp"
 
 namespace momav {
+using namespace momav::core;
+using namespace momav::flight;
+using namespace momav::simulation;
 namespace {
 
 TEST(FaultInjection, EveryKindParsesAndFormatsBackToItself) {
@@ -453,6 +456,9 @@ TEST(FaultFlights, FaultsThatCannotEnterAreBadInput) {
 }  // namespace momav
 
 namespace momav {
+using namespace momav::core;
+using namespace momav::flight;
+using namespace momav::simulation;
 namespace {
 
 // No motion capture for the first 3 s: the drone cannot arm until frames come; the set-points are

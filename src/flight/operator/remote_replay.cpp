@@ -4,7 +4,7 @@
 
 #include "io/errors.hpp"
 
-namespace momav {
+namespace momav::flight {
 
 ReplayRadio::ReplayRadio(std::vector<std::uint8_t> bytes, const RemoteConfig& c, const std::string& source)
     : bytes_(std::move(bytes)), period_(c.frame_period_s), stream_(c) {
@@ -26,4 +26,4 @@ void ReplayRadio::poll(double now, RemoteInput& in) {
   }
 }
 
-}  // namespace momav
+}  // namespace momav::flight
