@@ -49,7 +49,7 @@ void run(const Args& a) {
   double first_failure_s = std::numeric_limits<double>::infinity();
   const int arms = load_airframe(io::resolve_data_file(a.airframe, "geometries", ".yaml")).arm_count();
   for (const std::string& text : a.inject) {
-    o.inject.push_back(parse_injected_failure(text, arms));
+    o.inject.push_back(parse_injected_failure(text, arms, "--inject"));
     first_failure_s = std::min(first_failure_s, o.inject.back().at_s);
   }
   // The flight is deterministic: fly it `repeat` times and keep each tick's

@@ -348,7 +348,7 @@ void run_sim(const Args& a) {
     o.remote = rc.get();
     o.radio = radio.get();
   }
-  for (const std::string& text : a.inject) o.injections.push_back(parse_injection(text, af.arm_count()));
+  for (const std::string& text : a.inject) o.injections.push_back(parse_injection(text, af.arm_count(), "--inject"));
   o.signals_to_process = true;  // signal:NAME is raised in this process, whose handlers are installed below
   if (o.max_duration_s > 0)
     check_flight_length(o.max_duration_s, a.rate, a.duration > 0 ? "--duration" : "--remote-script");

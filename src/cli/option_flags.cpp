@@ -38,6 +38,7 @@ std::string flag_of_option_field(const std::string& field) {
       {"RenderOptions.width/height", "--size"},
       {"ReplayPlayer.frames", "--replay"},
       {"ReplayPlayer.speed", "--speed"},
+      {"SimFlightOptions.injections", "--inject"},
       {"SizingInput.margin", "--margin"},
       {"SizingInput.slipring_efficiency", "--slipring-efficiency"},
       {"SlipRingPlacement", "--slipring"},

@@ -76,12 +76,12 @@ struct Injection {
 
 // Parses one --inject value; throws InputError naming `option` and what was expected
 // (ARM below `arms`, times finite and >= 0, durations > 0, ...).
-Injection parse_injection(const std::string& text, int arms, const std::string& option = "--inject");
+Injection parse_injection(const std::string& text, int arms, const std::string& option = "SimFlightOptions.injections");
 // The text parse_injection reads back to the same injection (for reproducing commands).
 std::string format_injection(const Injection& f);
 
 // Parses "motor-out:ARM@T_S" or "arm-jam:ARM@T_S" only; throws InputError naming `option`.
-InjectedFailure parse_injected_failure(const std::string& text, int arms, const std::string& option = "--inject");
+InjectedFailure parse_injected_failure(const std::string& text, int arms, const std::string& option = "SimFlightOptions.injections");
 
 // Applies every not yet applied failure whose time has come (t >= at_s).
 // Returns how many were applied now.

@@ -69,17 +69,17 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   for (const Injection& f : o.injections) {
     if (f.kind == InjectionKind::MotorOut || f.kind == InjectionKind::ArmJam) {
       if (f.arm >= airframe.arm_count())
-        throw InputError("", "--inject", fmt::format("'{}': ARM must be 0..{}", format_injection(f), airframe.arm_count() - 1));
+        throw InputError("", "SimFlightOptions.injections", fmt::format("'{}': ARM must be 0..{}", format_injection(f), airframe.arm_count() - 1));
       o_.inject.push_back(InjectedFailure{f.kind == InjectionKind::MotorOut ? FailureKind::MotorOut : FailureKind::ArmJam,
                                           f.arm, f.at_s, false});
     }
     if (is_pose_fault(f.kind) && !o.use_mocap)
-      throw InputError("", "--inject", fmt::format("'{}': pose faults need the simulated motion capture", format_injection(f)));
+      throw InputError("", "SimFlightOptions.injections", fmt::format("'{}': pose faults need the simulated motion capture", format_injection(f)));
     if (is_radio_fault(f.kind) && !o.remote_script)
-      throw InputError("", "--inject",
-                       fmt::format("'{}': radio faults need a scripted transmitter (--remote-script)", format_injection(f)));
+      throw InputError("", "SimFlightOptions.injections",
+                       fmt::format("'{}': radio faults need a scripted transmitter (momav fly --remote-script)", format_injection(f)));
     if (f.kind == InjectionKind::SetpointStep && (o.radio || o.remote_script))
-      throw InputError("", "--inject",
+      throw InputError("", "SimFlightOptions.injections",
                        fmt::format("'{}': a transmitter's set-points are its sticks (try radio-channel)", format_injection(f)));
     if (f.kind == InjectionKind::Signal) signals_.push_back(f);
   }
@@ -88,7 +88,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
     receiver_ = std::make_unique<SimReceiver>(*o.remote_script, *o.remote);
     for (const Injection& f : o.injections)
       if (is_radio_fault(f.kind) && !receiver_->add_fault(f))
-        throw InputError("", "--inject", fmt::format("at most {} radio faults", SimReceiver::kMaxFaults));
+        throw InputError("", "SimFlightOptions.injections", fmt::format("at most {} radio faults", SimReceiver::kMaxFaults));
     o_.radio = receiver_.get();
   }
   RadioSource* const radio = o_.radio;
@@ -132,7 +132,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
     if (f.kind != InjectionKind::SetpointStep) continue;
     if (!stepped_) stepped_ = std::make_unique<SteppedSetpoints>(*flown);
     if (!stepped_->add_step(f))
-      throw InputError("", "--inject", fmt::format("at most {} set-point steps", SteppedSetpoints::kMaxSteps));
+      throw InputError("", "SimFlightOptions.injections", fmt::format("at most {} set-point steps", SteppedSetpoints::kMaxSteps));
   }
   const double flown_duration_s = flown->duration_s();
   if (stepped_) flown = stepped_.get();
@@ -140,7 +140,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   faulty_bus_ = std::make_unique<FaultyI2cBus>(plant_->bus());
   for (const Injection& f : o.injections)
     if (f.kind == InjectionKind::I2cError && !faulty_bus_->add_fault(f.address, f.count, f.at_s))
-      throw InputError("", "--inject", fmt::format("at most {} i2c-error injections", FaultyI2cBus::kMaxFaults));
+      throw InputError("", "SimFlightOptions.injections", fmt::format("at most {} i2c-error injections", FaultyI2cBus::kMaxFaults));
   link_ = std::make_unique<hw::MomavLink>(*faulty_bus_, hw_);
   pose_ = std::make_unique<SimPoseSource>(*plant_, o.pose);
   const double limit = o.max_duration_s > 0 ? o.max_duration_s : flown_duration_s + 1.0;
@@ -151,7 +151,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
     mocap_ = std::make_unique<SimMocapPoseSource>(*plant_, mo);
     for (const Injection& f : o.injections)
       if (is_pose_fault(f.kind) && !mocap_->add_fault(f))
-        throw InputError("", "--inject", fmt::format("at most {} pose faults", SimMocapPoseSource::kMaxFaults));
+        throw InputError("", "SimFlightOptions.injections", fmt::format("at most {} pose faults", SimMocapPoseSource::kMaxFaults));
   }
   PoseSource& pose = mocap_ ? static_cast<PoseSource&>(*mocap_) : static_cast<PoseSource&>(*pose_);
   VehicleStackOptions vo;

@@ -83,7 +83,7 @@ struct SimFlightOptions {
   std::vector<InjectedFailure> inject;  // failures injected into the plant at their times
   // Faults of every kind (simulation/fault_injection.hpp), each where the real one enters:
   // motor-out/arm-jam join `inject`; pose faults need use_mocap; radio faults a remote_script;
-  // setpoint-step a flight without a radio. InputError naming "--inject" otherwise.
+  // setpoint-step a flight without a radio. InputError naming SimFlightOptions.injections otherwise.
   std::vector<Injection> injections;
   // A scripted transmitter (needs `remote`, instead of `radio`): heard through a simulated
   // receiver's bytes (simulation/sim_receiver.hpp). Must outlive the SimFlight.

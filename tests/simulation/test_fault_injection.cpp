@@ -76,7 +76,7 @@ TEST(FaultInjection, BadTextNamesTheOptionAndWhatWasExpected) {
       ADD_FAILURE() << "accepted " << bad;
     } catch (const InputError& e) {
       const std::string m = e.what();
-      EXPECT_NE(m.find("--inject"), std::string::npos) << m;
+      EXPECT_NE(m.find("SimFlightOptions.injections"), std::string::npos) << m;
       EXPECT_NE(m.find("expected KIND@T_S"), std::string::npos) << m;
     }
   }
