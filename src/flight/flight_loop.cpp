@@ -305,8 +305,17 @@ void FlightLoop::end_of_setpoints(double now) {
 }
 
 void FlightLoop::outputs_and_telemetry(double now) {
+  link_failed_this_tick_ = false;
   write_outputs(now);
   if (arming_.fault() != Fault::I2cFailure) check_link(link_.read_state(hw_), now);
+  if (link_failed_this_tick_) {
+    ++link_failed_ticks_;
+  } else if (link_fail_since_ >= 0) {
+    log_event(now, "I2C transfers succeed again after %d failed tick(s) (%.0f ms)", link_failed_ticks_,
+              1e3 * (now - link_fail_since_));
+    link_fail_since_ = -1;
+    link_failed_ticks_ = 0;
+  }
 }
 
 // Actuator failures: the allocator drops what the telemetry shows failed; the relaxation checks where
@@ -444,15 +453,32 @@ void FlightLoop::cut(double now) {
   }
 }
 
+// A failed transfer: a fault at start-up or after i2c_failure_hold_s of failing ticks; before that it is
+// logged (the first of a run) and retried on the next tick.
 void FlightLoop::check_link(const hw::LinkError& e, double now) {
   if (!e.failed) return;
+  link_failed_this_tick_ = true;
   char d[120];
   e.describe(d, sizeof d);
-  latch(Fault::I2cFailure, now, d);
+  if (starting_) return latch(Fault::I2cFailure, now, d);
+  if (link_fail_since_ < 0) {
+    link_fail_since_ = now;
+    log_event(now, "I2C %s: retried each tick, a fault if transfers fail for %.0f ms", d, 1e3 * o_.i2c_failure_hold_s);
+  }
+  if (now - link_fail_since_ >= o_.i2c_failure_hold_s - 1e-9) {
+    char why[200];
+    std::snprintf(why, sizeof why, "%s (transfers failing for %.0f ms)", d, 1e3 * (now - link_fail_since_));
+    latch(Fault::I2cFailure, now, why);
+  }
 }
 
 bool FlightLoop::start(double now) {
   last_tick_t_ = now;
+  starting_ = true;
+  struct Started {
+    bool& flag;
+    ~Started() { flag = false; }
+  } started{starting_};
   const int missing = link_.probe_all();
   if (missing >= 0) {
     char d[120];

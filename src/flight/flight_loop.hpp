@@ -12,7 +12,10 @@
 //
 // Failsafes that cut (each latches a Fault, sends throttle 0 at once and on
 // every later tick, and prints one log line):
-//   I2C write/read failure or short transfer; stale pose while not airborne;
+//   I2C write/read failures or short transfers on every tick for
+//   i2c_failure_hold_s (a failed transfer is retried on the next tick; the
+//   boards keep the last commands meanwhile), or any at start-up; stale pose
+//   while not airborne;
 //   allocator fault (max_fail; while a detected failure's reaction runs, an
 //   unproducible wrench is answered best-effort and does not count, so only
 //   non-finite solves can reach it); a controller's watchdog flag raised
@@ -62,6 +65,11 @@ struct FlightLoopOptions {
   // Below this height over the arming height the motors may simply stop (disarm,
   // the end of a flight); above it a flight ends with a controlled landing.
   double safe_disarm_height_m = 0.2;
+  // I2C transfers may fail (EMI, a board's brown-out) on consecutive ticks for this long before the
+  // I2cFailure fault: each tick retries, and the boards hold the last throttles and arm set-points in
+  // between. Below the motor board's own signal-loss stop (250 ms, docs/hardware-protocol), which
+  // stops the motors anyway once writes fail for longer.
+  double i2c_failure_hold_s = 0.2;
   // Plausibility of every pose before the estimator and the controllers see it (pose_input/pose_gate.hpp).
   PoseGateOptions pose_gate;
   // Every set-point passes this shaper before the pose controller (flight/setpoint_shaper.hpp).
@@ -200,6 +208,10 @@ class FlightLoop {
   SetpointShaper shaper_;
   bool rejection_logged_[8] = {};
   bool hangup_seen_ = false;
+  bool link_failed_this_tick_ = false;
+  double link_fail_since_ = -1;  // first tick of the current run of failed transfers; -1: none
+  int link_failed_ticks_ = 0;
+  bool starting_ = false;        // start(): a failure is a fault at once
   StalePoseDescent stale_;
   const char* failsafe_ = nullptr;
   Eigen::Vector3d force_cmd_ = Eigen::Vector3d::Zero(), torque_cmd_ = Eigen::Vector3d::Zero();  // to the allocator

@@ -216,7 +216,8 @@ SafetyFlightPlan plan_safety_flight(const SafetySettings& s, unsigned seed, int 
     if (f.kind == InjectionKind::RadioChannel && f.channel == rc.channel[kRcArm] && arm_switch_reads_down(f, rc))
       p.unavoidable = true;
     if (f.kind == InjectionKind::I2cError && f.address == hw.motor_address &&
-        f.count >= 2 * kMotorBoardFailsafeS * FlightLoopOptions{}.rate_hz)
+        // two transfers a tick; the flight gives up after i2c_failure_hold_s, the board itself after its failsafe
+        f.count >= 2 * std::min(kMotorBoardFailsafeS, FlightLoopOptions{}.i2c_failure_hold_s) * FlightLoopOptions{}.rate_hz)
       p.unavoidable = true;
   }
   // Trajectory flights fly their set-points to the end (then land); radio flights the script's end.

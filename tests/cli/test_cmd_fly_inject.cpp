@@ -151,7 +151,13 @@ TEST(CmdFlyInject, SetpointStepI2cErrorAndSeveralAtOnceEndHonestly) {
   }
   const Flown i2c = fly(std::string(kHold) + "--inject i2c-error:0x10:2@4", "inject_i2c");
   EXPECT_GE(i2c.j["simulation"]["injections"]["failed_i2c_transfers"].get<long>(), 1);
-  EXPECT_EQ(i2c.j["faults"][0]["fault"], "i2c_failure");
+  // Two failed transfers are retried on the next ticks: no fault, the trajectory flown.
+  EXPECT_EQ(i2c.j["outcome"], "completed") << i2c.j.dump();
+  // Transfers to an arm board failing for longer than the 0.2 s hold: the i2c_failure fault.
+  const Flown lasting = fly(std::string(kHold) + "--inject i2c-error:0x10:1000@4", "inject_i2c_lasting");
+  expect_honest(lasting, "i2c-error lasting");
+  ASSERT_TRUE(lasting.j["faults"].is_array() && !lasting.j["faults"].empty()) << lasting.j.dump();
+  EXPECT_EQ(lasting.j["faults"][0]["fault"], "i2c_failure");
 }
 
 TEST(CmdFlyInject, RadioFaultsThroughTheReceiverBytes) {

@@ -317,7 +317,8 @@ TEST(FaultFlights, FrozenAndLostPoseStreamsEndHonestly) {
     EXPECT_GT(fl.f->mocap_pose_source()->frames_faulted(), 5) << kind;
     // Neither frozen time stamps nor a silence may pass as a fresh pose for longer than the stale time-out.
     if (kind != "pose-loss:0.05") {
-      EXPECT_NE(fl.f->loop().fault(), Fault::None) << kind;
+      // In the air a stale pose is the stale-pose failsafe (the open-loop descent), not a cut.
+      EXPECT_TRUE(fl.f->loop().fault() != Fault::None || fl.f->loop().failsafe() != nullptr) << kind;
     }
   }
 }

@@ -125,13 +125,52 @@ TEST(FlightLoop, NoHeapAllocationInsideTheLoop) {
   EXPECT_EQ(at2 - at1, 0);
 }
 
-TEST(FlightFailsafe, I2cWriteFailure) {
-  Flight fl;
+static bool has_event(SimFlight& f, const char* text) {
+  for (int k = 0; k < f.log().events(); ++k)
+    if (std::strstr(f.log().event_text(k), text)) return true;
+  return false;
+}
+
+// One failed transfer (EMI, a brown-out) is retried on the next tick: no fault, logged, recovery logged.
+TEST(FlightFailsafe, OneFailedI2cTransferIsRetriedNotAFault) {
+  struct Case {
+    int address;
+    hw::BusOp op;
+    hw::FaultKind kind;
+  };
+  for (const Case c : {Case{0x09, hw::BusOp::Write, hw::FaultKind::Error}, Case{0x10, hw::BusOp::Write, hw::FaultKind::Short},
+                       Case{0x11, hw::BusOp::Read, hw::FaultKind::Error}, Case{0x11, hw::BusOp::Read, hw::FaultKind::Short}}) {
+    Flight fl;
+    fl.f->run([&](double t) {
+      if (std::abs(t - 0.5) < 1e-9) fl.f->plant().bus().inject(c.address, c.op, c.kind, 3);
+    });
+    EXPECT_EQ(fl.f->loop().fault(), Fault::None) << c.address;
+    EXPECT_TRUE(fl.f->loop().completed()) << c.address;
+    EXPECT_TRUE(has_event(*fl.f, "retried each tick")) << c.address;
+    EXPECT_TRUE(has_event(*fl.f, "I2C transfers succeed again")) << c.address;
+    for (const auto& r : fl.f->log().rows())
+      for (float u : r.throttle) ASSERT_TRUE(u >= 0.0f && u <= 1.0f);
+  }
+}
+
+// Transfers failing on every tick for i2c_failure_hold_s (0.2 s) latch the fault and cut.
+TEST(FlightFailsafe, I2cFailingForTheHoldTimeIsAFault) {
+  for (auto kind : {hw::FaultKind::Error, hw::FaultKind::Short}) {
+    Flight fl;
+    fl.f->run([&](double t) {
+      if (std::abs(t - 0.5) < 1e-9) fl.f->plant().bus().inject(0x11, hw::BusOp::Read, kind, -1);
+    });
+    fl.expect_cut(Fault::I2cFailure);
+    const double hold = FlightLoopOptions{}.i2c_failure_hold_s;
+    EXPECT_GE(fl.fault_time(), 0.5 + hold - 1e-6);
+    EXPECT_LT(fl.fault_time(), 0.5 + hold + 0.0045);  // within one 250 Hz tick
+  }
+  Flight fl;  // a short write to an arm controller: the firmware drops it
   fl.f->run([&](double t) {
-    if (std::abs(t - 0.5) < 1e-9) fl.f->plant().bus().inject(0x09, hw::BusOp::Write, hw::FaultKind::Error, 1);
+    if (std::abs(t - 0.5) < 1e-9) fl.f->plant().bus().inject(0x10, hw::BusOp::Write, hw::FaultKind::Short, -1);
   });
   fl.expect_cut(Fault::I2cFailure);
-  EXPECT_NEAR(fl.fault_time(), 0.5, 1e-6);
+  EXPECT_GE(fl.f->plant().arm_controller(0).discarded_writes(), 1);
 }
 
 TEST(FlightFailsafe, PersistentI2cWriteFailureLeavesItToTheFirmwareFailsafe) {
@@ -144,25 +183,6 @@ TEST(FlightFailsafe, PersistentI2cWriteFailureLeavesItToTheFirmwareFailsafe) {
   fl.f->plant().advance(0.3);
   EXPECT_TRUE(fl.f->plant().motor_controller().failsafe_active());
   for (int s = 0; s < 6; ++s) EXPECT_EQ(fl.f->plant().motor_controller().esc_throttle(s), 0.0);
-}
-
-TEST(FlightFailsafe, I2cShortWriteToAnArmController) {
-  Flight fl;
-  fl.f->run([&](double t) {
-    if (std::abs(t - 0.5) < 1e-9) fl.f->plant().bus().inject(0x10, hw::BusOp::Write, hw::FaultKind::Short, 1);
-  });
-  fl.expect_cut(Fault::I2cFailure);
-  EXPECT_GE(fl.f->plant().arm_controller(0).discarded_writes(), 1);  // the firmware dropped the 7-byte write
-}
-
-TEST(FlightFailsafe, I2cReadFailureAndShortRead) {
-  for (auto kind : {hw::FaultKind::Error, hw::FaultKind::Short}) {
-    Flight fl;
-    fl.f->run([&](double t) {
-      if (std::abs(t - 0.5) < 1e-9) fl.f->plant().bus().inject(0x11, hw::BusOp::Read, kind, 1);
-    });
-    fl.expect_cut(Fault::I2cFailure);
-  }
 }
 
 TEST(FlightFailsafe, StalePoseAfter100ms) {

@@ -172,12 +172,13 @@ TEST(OperatorFlight, EachArmingPreconditionRejectedInTheLoopAndLatched) {
     ASSERT_EQ(o.arming_rejections.size(), 1u);
     EXPECT_EQ(o.arming_rejections[0].reason, "wrench_setpoint_too_large");
   }
-  // A latched fault (an I2C read failure at 0.5 s; the request comes within the 0.3 s the loop lingers).
+  // A latched fault (I2C reads failing from 0.3 s: the fault after the 0.2 s hold, at 0.5 s; the request
+  // comes within the 0.3 s the loop lingers).
   {
     Sticks up = armed_low();
     Flight fl({row(0, Sticks{}), row(0.6, up), row(2, up)});
     const FlightOutcome o = fl.run([&](double t) {
-      if (std::abs(t - 0.5) < 1e-9) fl.f->plant().bus().inject(0x10, hw::BusOp::Read, hw::FaultKind::Error, 1);
+      if (std::abs(t - 0.3) < 1e-9) fl.f->plant().bus().inject(0x10, hw::BusOp::Read, hw::FaultKind::Error, -1);
     });
     ASSERT_EQ(o.arming_rejections.size(), 1u);
     EXPECT_EQ(o.arming_rejections[0].reason, "fault_latched");
