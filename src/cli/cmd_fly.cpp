@@ -475,7 +475,7 @@ void run(const Args& a) {
   if (!a.link_loss.empty()) parse_link_loss_reaction(a.link_loss, "", "--link-loss");
   if (!a.sim && !a.inject.empty()) throw InputError("", "--inject", "only with --sim");
   if ((a.realtime != 0 || a.was_given("--realtime")) && (a.realtime < 1 || a.realtime > 99))
-    throw InputError("", "--realtime", fmt::format("priority must be 1..99, got {}", a.realtime));
+    throw InputError("", "--realtime", "the SCHED_FIFO priority must be 1..99 (leave --realtime out for normal scheduling)");
   if (a.cpu < -1 || a.cpu >= CPU_SETSIZE) throw InputError("", "--cpu", fmt::format("expected a CPU number, got {}", a.cpu));
   if (a.fast && (a.realtime != 0 || a.cpu >= 0))
     throw InputError("", a.realtime != 0 ? "--realtime" : "--cpu",
