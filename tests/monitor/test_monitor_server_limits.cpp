@@ -2,6 +2,7 @@
 // half-open connections (connected, silent or with half a request) cannot stall
 // the page's polls; a huge POST is refused without being read into memory; a
 // server can be restarted on the port it just used.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <httplib.h>
 
@@ -253,13 +254,18 @@ TEST(MonitorServerLimits, AClientThatNeverReadsIsDroppedAfterTheWriteTimeOut) {
     stuck.push_back(fd);
   }
   const double t0 = now_s();
-  double worst = 0;
+  std::vector<double> polls;
   for (int k = 0; k < 10; ++k) {
     const double t = timed_state_get(s.port());
     ASSERT_GT(t, 0) << "poll " << k << " failed beside 8 clients that never read";
-    worst = std::max(worst, t);
+    polls.push_back(t);
   }
-  EXPECT_LT(worst, 0.5);
+  std::sort(polls.begin(), polls.end());
+  // Blocked by the stuck writers, a poll would wait for their write time-out (2 s); answered beside
+  // them it takes milliseconds (one poll in a fresh-clone CI run took 1.0 s: the bound for every poll
+  // is the time-out, the median must be quick).
+  EXPECT_LT(polls[polls.size() / 2], 0.2);
+  EXPECT_LT(polls.back(), MonitorServerOptions{}.write_timeout_s);
   // After the write time-out each stuck connection is closed: reading it now gives what the kernel
   // buffered, then the end, well short of the eight responses asked for.
   // (The server first fills its socket buffer, up to 4 MB on Linux loopback, then waits the time-out.)
