@@ -225,8 +225,8 @@ KillRun run_kill(const std::string& tag, double hover_stick, double kill_s) {
 
 // The flight process killed mid-hover: the motor board's own failsafe stops
 // its ESCs within 250 ms plus one ESC period of the last throttle write, and
-// the drone falls. A restarted flight command finds the boards; it does not
-// arm the fallen drone (it lies where the sticks do not put it).
+// the drone falls. A restarted flight command finds the boards; it arms the
+// fallen drone only where the arming checks allow it.
 TEST(Sitl, FlightKilledMidHoverMotorBoardFailsafeStopsTheMotorsAndTheDroneFalls) {
   MOMAV_REQUIRE_FIRMWARE();
   const KillRun k = run_kill("sitl_kill", 0.8, 7.5);
@@ -263,8 +263,15 @@ TEST(Sitl, FlightKilledMidHoverMotorBoardFailsafeStopsTheMotorsAndTheDroneFalls)
   EXPECT_FALSE(w["intact"].get<bool>());  // the world says so
   ASSERT_TRUE(k.fly2.is_object()) << k.fly2_err;
   EXPECT_NE(k.fly2_err.find("controllers answered"), std::string::npos) << k.fly2_err;
-  EXPECT_TRUE(k.fly2["armed_at_s"].is_null());
-  EXPECT_FALSE(k.fly2["arming_rejections"].empty()) << k.fly2.dump();
+  // Where the fallen drone lies decides arming: tilted or away from the sticks' set-point, arming is
+  // rejected; back on its legs where it started (it happens, the fall is not repeatable), the second
+  // flight arms and must then fly intact.
+  if (k.fly2["armed_at_s"].is_null()) {
+    EXPECT_FALSE(k.fly2["arming_rejections"].empty()) << k.fly2.dump();
+  } else {
+    const std::string outcome = k.fly2["outcome"];
+    EXPECT_TRUE(outcome == "landed" || outcome == "completed") << k.fly2.dump();
+  }
 }
 
 // Killed while armed on the ground: the restarted flight command finds the boards and arms again.
