@@ -7,6 +7,20 @@
 namespace momav::simulation {
 using namespace momav::flight;
 
+void fill_natnet_frame(const plant::MocapFrame& f, natnet::Frame& frame) {
+  natnet::RigidBody& b = frame.rigid_bodies[0];
+  b.x = float(f.position_m.x());
+  b.y = float(f.position_m.y());
+  b.z = float(f.position_m.z());
+  b.qw = float(f.orientation.w());
+  b.qx = float(f.orientation.x());
+  b.qy = float(f.orientation.y());
+  b.qz = float(f.orientation.z());
+  b.tracking_valid = f.tracking_valid;
+  frame.frame_number = std::int32_t(f.frame_number);
+  frame.timestamp_s = f.exposure_s;
+}
+
 SimMocapPoseSource::SimMocapPoseSource(const plant::MomavPlant& plant, const plant::MocapOptions& o)
     : plant_(plant), model_(o) {
   natnet_.version = natnet::Version{4, 1};
@@ -61,17 +75,8 @@ bool SimMocapPoseSource::poll(PoseSample& out) {
     head_ = (head_ + 1) % kQueue;
     --count_;
     if (frozen) continue;
-    natnet::RigidBody& b = frame_.rigid_bodies[0];
-    b.x = float(f.position_m.x());
-    b.y = float(f.position_m.y());
-    b.z = float(f.position_m.z());
-    b.qw = float(f.orientation.w());
-    b.qx = float(f.orientation.x());
-    b.qy = float(f.orientation.y());
-    b.qz = float(f.orientation.z());
-    b.tracking_valid = f.tracking_valid;
-    frame_.frame_number = std::int32_t(f.frame_number);
-    frame_.timestamp_s = f.exposure_s;
+    fill_natnet_frame(f, frame_);
+    natnet::RigidBody& b = frame_.rigid_bodies[0];  // the fault injections below change it
     bool withheld = false, changed = false;
     for (int k = 0; k < n_faults_; ++k) {
       ScheduledFault& sf = faults_[std::size_t(k)];

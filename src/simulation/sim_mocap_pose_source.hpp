@@ -22,6 +22,10 @@
 
 namespace momav::simulation {
 
+// The first rigid body, frame number and exposure time of a NatNet frame from
+// one simulated motion-capture frame (as Motive sends it; used here and by the world).
+void fill_natnet_frame(const plant::MocapFrame& f, flight::natnet::Frame& frame);
+
 class SimMocapPoseSource final : public flight::PoseSource {
  public:
   static constexpr int kQueue = 2048;  // frames in flight (1 s of latency at 2 kHz)

@@ -5,7 +5,7 @@
 file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SOURCES EXCLUDE REGEX "i2c_world_preload\\.cpp$")
 add_library(momav_world STATIC ${SOURCES})
-target_link_libraries(momav_world PUBLIC momav_firmware_host momav_flight momav_plant momav_hardware momav_io
+target_link_libraries(momav_world PUBLIC momav_firmware_host momav_simulation momav_flight momav_plant momav_hardware momav_io
                       Threads::Threads)
 set_property(GLOBAL APPEND PROPERTY MOMAV_LAYERS momav_world)
 

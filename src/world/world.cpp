@@ -23,6 +23,7 @@
 #include "io/errors.hpp"
 #include "io/interrupt.hpp"
 #include "plant/mocap_model.hpp"
+#include "simulation/sim_mocap_pose_source.hpp"
 #include "world/i2c_socket_server.hpp"
 #include "world/sbus_pty.hpp"
 
@@ -186,17 +187,7 @@ nlohmann::json run_world(const WorldOptions& o, void (*ready)(const std::string&
     }
     while (!in_flight.empty() && in_flight.front().arrival_s <= t) {
       const plant::MocapFrame& f = in_flight.front();
-      natnet::RigidBody& b = frame.rigid_bodies[0];
-      b.x = float(f.position_m.x());
-      b.y = float(f.position_m.y());
-      b.z = float(f.position_m.z());
-      b.qw = float(f.orientation.w());
-      b.qx = float(f.orientation.x());
-      b.qy = float(f.orientation.y());
-      b.qz = float(f.orientation.z());
-      b.tracking_valid = f.tracking_valid;
-      frame.frame_number = std::int32_t(f.frame_number);
-      frame.timestamp_s = f.exposure_s;
+      simulation::fill_natnet_frame(f, frame);
       const int n = natnet::encode_frame(frame, version, packet.data(), int(packet.size()));
       if (n > 0 && natnet.send(packet.data(), n)) ++sent;
       in_flight.pop_front();
