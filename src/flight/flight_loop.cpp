@@ -18,7 +18,8 @@ FlightLoop::FlightLoop(const Airframe& af, Allocator& alloc, PoseController& pid
                        PoseSource& pose, const SetpointSource& sp, FlightLog& log, FlightLoopOptions o)
     : af_(af), alloc_(alloc), pid_(pid), link_(link), pose_(pose), sp_(sp), log_(log), o_(o), est_(o.estimator),
       detector_(o.failure_detection), gate_(o.pose_gate), shaper_(o.shaper),
-      stale_(o.stale_pose, af.mass_kg.value_or(0.0), af.gravity_m_s2) {}
+      stale_(o.stale_pose, af.mass_kg.value_or(0.0), af.gravity_m_s2,
+             af.inertia_kg_m2.value_or(Eigen::Vector3d::Zero())) {}
 
 // ---- tick ----
 
@@ -34,13 +35,16 @@ bool FlightLoop::tick(double now) {
   FlightLogRow row;
   const bool open_loop = arming_.armed() && stale_.active();
   if (arming_.armed()) {
-    if (open_loop) {
+    if (stale_.descending()) {
       stale_pose_control(now, dt, row);
       sp.position_m = stale_.predicted_position();
       sp.orientation = stale_.orientation();
     } else {
       sp = flown_setpoint(now, dt);
-      control(sp, now, dt, row);
+      if (stale_.holding())
+        stale_pose_control(now, dt, row);  // the pose is late: open-loop on the trim until it is back or stale
+      else
+        control(sp, now, dt, row);
       end_of_setpoints(now);
     }
   }
@@ -71,7 +75,7 @@ void FlightLoop::handle_signals(double now) {
     signals_ = n;
     if (n == 1 && airborne() && relax_) {
       log_event(now, "signal %d received", io::interrupt_signal());
-      if (relaxation_landing() || stale_.active())
+      if (relaxation_landing() || stale_.descending())
         log_.event(now, "already landing: the landing goes on (a second signal cuts the motors)");
       else
         request_landing("signal received: landing (a second signal cuts the motors)");
@@ -109,31 +113,42 @@ bool FlightLoop::poll_pose(double now) {
   return have_pose_ && now - last_pose_t_ <= o_.stale_pose_s + 1e-9;
 }
 
-// Stale pose while armed: in the air the open-loop descent (flight/stale_pose_descent.hpp), latched;
-// on the ground (or with the descent disabled) throttle 0. A pose back during the descent: the
-// failsafe stays latched and the drone lands under control from where it is.
+// A late pose in the air (none for coast_after_s, frames missing): the open-loop hold of
+// flight/stale_pose_descent.hpp from the last estimate, closed loop again when a pose is back. Stale
+// (none for stale_pose_s) while armed: in the air the open-loop descent from that prediction,
+// latched; on the ground (or with the descent disabled) throttle 0. A pose back during the descent:
+// the failsafe stays latched and the drone lands under control from where it is.
 void FlightLoop::pose_failsafe(double now, bool fresh) {
   if (!arming_.armed()) return;
-  if (!fresh && !stale_.active()) {
+  const double age = now - last_pose_t_;
+  const bool can_descend = o_.stale_pose.enabled && af_.mass_kg && airborne();
+  const bool polyfit = o_.estimator.kind == EstimatorKind::PolynomialFit;
+  const StateEstimate& e = est_.estimate();
+  if (fresh && age > o_.stale_pose.coast_after_s && !stale_.active() && can_descend)
+    stale_.hold(now, polyfit ? e.position_m : pose_sample_.position_m, v_measured_,
+                polyfit ? e.orientation : pose_sample_.orientation, w_measured_, age);
+  if (fresh && age <= o_.stale_pose.coast_after_s && stale_.holding()) stale_.end();  // back in time
+  if (!fresh && !stale_.descending()) {
     char d[160];
-    std::snprintf(d, sizeof d, "no pose update for %.0f ms (limit %.0f ms)", 1e3 * (now - last_pose_t_),
-                  1e3 * o_.stale_pose_s);
-    if (!(o_.stale_pose.enabled && airborne() && af_.mass_kg)) {
+    std::snprintf(d, sizeof d, "no pose update for %.0f ms (limit %.0f ms)", 1e3 * age, 1e3 * o_.stale_pose_s);
+    if (!can_descend) {
+      stale_.end();
       latch(Fault::StalePose, now, d);
       return;
     }
-    const bool polyfit = o_.estimator.kind == EstimatorKind::PolynomialFit;
-    const StateEstimate& e = est_.estimate();
-    const Eigen::Vector3d v = polyfit ? e.velocity_m_s : pid_.velocity_estimate();
-    stale_.begin(now, pose_sample_.position_m, v, polyfit ? e.orientation : pose_sample_.orientation, z_armed_);
+    if (!stale_.holding())
+      stale_.hold(now, polyfit ? e.position_m : pose_sample_.position_m, v_measured_,
+                  polyfit ? e.orientation : pose_sample_.orientation, w_measured_, age);
+    stale_.descend(now, z_armed_);
     failsafe_ = "stale_pose";
     log_event(now,
-              "FAILSAFE stale_pose: %s; descending open-loop at %.2f m/s from the last estimate (attitude held), "
-              "motors off %.1f s after the predicted touchdown (at most %.0f s); latched",
+              "FAILSAFE stale_pose: %s; descending open-loop at %.2f m/s from the predicted pose (rotation "
+              "braked, attitude dead-reckoned), motors off %.1f s after the predicted touchdown (at most %.0f s); "
+              "latched",
               d, o_.stale_pose.descent_rate_m_s, o_.stale_pose.ground_hold_s, o_.stale_pose.max_descent_s);
     return;
   }
-  if (fresh && stale_.active()) {
+  if (fresh && stale_.descending()) {
     stale_.end();
     shaper_.reset(pose_sample_.position_m, pose_sample_.orientation);
     if (relax_) {
@@ -150,9 +165,10 @@ void FlightLoop::request_landing(const char* why) { landing_request_ = why; }
 
 void FlightLoop::apply_landing_request(double now) {
   if (!landing_request_) return;
+  if (stale_.holding()) return;  // kept until the pose is back (landing from it) or the descent begins
   const char* why = landing_request_;
   landing_request_ = nullptr;
-  if (relaxation_landing() || stale_.active()) return;
+  if (relaxation_landing() || stale_.descending()) return;
   if (airborne() && relax_) {
     landing_requested_ = true;
     relax_->land(pose_sample_.position_m, now, log_, why);
@@ -233,23 +249,29 @@ void FlightLoop::control(const Setpoint& sp, double now, double dt, FlightLogRow
                           sp.acceleration_m_s2, sp.angular_acceleration_rad_s2};
   const bool polyfit = o_.estimator.kind == EstimatorKind::PolynomialFit;
   const StateEstimate& e = est_.estimate();
-  const double z_now = polyfit ? e.position_m.z() : pose_sample_.position_m.z();
-  pid_.set_integral_active(!o_.gate_integrals_by_height || z_now > z_armed_ + pid_.gains().integral_min_height_m);
+  const Eigen::Vector3d& p = polyfit ? e.position_m : pose_sample_.position_m;
+  const Eigen::Quaterniond& q = polyfit ? e.orientation : pose_sample_.orientation;
+  pid_.set_integral_active(!o_.gate_integrals_by_height || p.z() > z_armed_ + pid_.gains().integral_min_height_m);
   if (polyfit)
-    pid_.update(e.position_m, e.orientation, e.velocity_m_s, e.angular_velocity_rad_s, target, dt);
+    pid_.update(p, q, e.velocity_m_s, e.angular_velocity_rad_s, target, dt);
   else
-    pid_.update(pose_sample_.position_m, pose_sample_.orientation, target, dt);
+    pid_.update(p, q, target, dt);
   if (pid_.wrench_limited() && !wrench_prev_) {
     ++wrench_rejections_;
     log_event(now, "wrench set-point beyond %.1f N / %.2f N m rejected: clamped to the limits",
               pid_.gains().max_force_N, pid_.gains().max_torque_Nm);
   }
   wrench_prev_ = pid_.wrench_limited();
-  stale_.observe(pid_.force_world(), pid_.torque_world(), dt);
-  allocate(polyfit ? e.orientation : pose_sample_.orientation, pid_.force_world(), pid_.torque_world(), now, dt, row);
+  // The stale-pose prediction starts from, and its trim learns from, ticks flown on a recent pose only.
+  if (now - last_pose_t_ <= o_.stale_pose.coast_after_s) {
+    v_measured_ = polyfit ? e.velocity_m_s : pid_.velocity_estimate();
+    w_measured_ = polyfit ? e.angular_velocity_rad_s : pid_.angular_velocity_estimate();
+    stale_.observe(pid_.force_world(), pid_.torque_world(), v_measured_, w_measured_, q, dt);
+  }
+  allocate(q, pid_.force_world(), pid_.torque_world(), now, dt, row);
 }
 
-// No pose: the open-loop descent's wrench at the held attitude; its time is bounded.
+// No recent pose: the open-loop hold or descent at the predicted attitude; the descent's time is bounded.
 void FlightLoop::stale_pose_control(double now, double dt, FlightLogRow& row) {
   Eigen::Vector3d F, M;
   stale_.step(dt, F, M);

@@ -128,7 +128,8 @@ class FlightLoop {
   const SetpointShaper& setpoint_shaper() const { return shaper_; }
   // A failsafe that lands instead of cutting ("stale_pose"), latched; nullptr: none.
   const char* failsafe() const { return failsafe_; }
-  bool stale_pose_descent() const { return stale_.active(); }
+  bool stale_pose_descent() const { return stale_.descending(); }
+  const StalePoseDescent& stale_descent() const { return stale_; }
   // Poses rejected before the estimator (non-finite, outside the volume, not advancing, a jump).
   const PoseRejectionCounts& pose_rejections() const { return gate_.counts(); }
   // After a detected failure: relax the orientation set-point or land
@@ -197,6 +198,8 @@ class FlightLoop {
   TickObserver* observer_ = nullptr;
   OperatorLogic* op_ = nullptr;
   double z_armed_ = 0, t_first_armed_ = -1;
+  // The velocities (world) at the last tick flown on a measured pose: the stale-pose prediction starts from them.
+  Eigen::Vector3d v_measured_ = Eigen::Vector3d::Zero(), w_measured_ = Eigen::Vector3d::Zero();
   int wrench_rejections_ = 0;
   bool wrench_prev_ = false;
   FailureDetector detector_;

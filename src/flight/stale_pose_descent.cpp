@@ -20,7 +20,12 @@ StalePoseConfig parse_stale_pose_section(const YAML::Node& s, const std::string&
                        {"ground_press_m_s2", &c.ground_press_m_s2},
                        {"ground_hold_s", &c.ground_hold_s},
                        {"max_descent_s", &c.max_descent_s},
-                       {"trim_time_constant_s", &c.trim_time_constant_s}});
+                       {"trim_time_constant_s", &c.trim_time_constant_s},
+                       {"angular_deceleration_rad_s2", &c.angular_deceleration_rad_s2},
+                       {"torque_lag_s", &c.torque_lag_s},
+                       {"max_angular_velocity_rad_s", &c.max_angular_velocity_rad_s},
+                       {"coast_after_s", &c.coast_after_s},
+                       {"thrust_increment_gain", &c.thrust_increment_gain}});
   return c;
 }
 
@@ -31,38 +36,136 @@ StalePoseConfig stale_pose_config(const AirframeFile& file) {
   return parse_stale_pose_section(f["stale_pose"], file.origin);
 }
 
-StalePoseDescent::StalePoseDescent(const StalePoseConfig& c, double m, double g) : c_(c), m_(m), g_(g) { reset(); }
+namespace {
+// exp of a world-frame rotation vector r, as a quaternion (left-multiplied: q <- exp(r) q).
+Eigen::Quaterniond rotation_quaternion(const Eigen::Vector3d& r) {
+  const double a = r.norm();
+  if (a < 1e-12) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(a, r / a));
+}
+}  // namespace
+
+void carry_forward(Eigen::Vector3d& p, Eigen::Quaterniond& q, const Eigen::Vector3d& v, const Eigen::Vector3d& w,
+                   double age_s) {
+  const double age = std::isfinite(age_s) ? std::clamp(age_s, 0.0, 1.0) : 0.0;
+  if (v.allFinite()) p += v * age;
+  if (w.allFinite()) q = (rotation_quaternion(w * age) * q.normalized()).normalized();
+}
+
+StalePoseDescent::StalePoseDescent(const StalePoseConfig& c, double m, double g, const Eigen::Vector3d& inertia)
+    : c_(c), m_(m), g_(g), J_(inertia.allFinite() ? Eigen::Vector3d(inertia.cwiseMax(0.0)) : Eigen::Vector3d::Zero()) {
+  reset();
+}
 
 void StalePoseDescent::reset() {
-  F_trim_ = Eigen::Vector3d(0, 0, m_ * g_);
+  F_lp_ = Eigen::Vector3d(0, 0, m_ * g_);
+  M_lp_.setZero();
+  v_lp_.setZero();
+  h_lp_.setZero();
+  v_last_.setZero();
+  h_last_.setZero();
+  F_trim_ = F_lp_;
   M_trim_.setZero();
+  observed_ = false;
   active_ = false;
 }
 
-void StalePoseDescent::observe(const Eigen::Vector3d& F, const Eigen::Vector3d& M, double dt) {
-  if (!F.allFinite() || !M.allFinite() || !(dt > 0)) return;
+void StalePoseDescent::observe(const Eigen::Vector3d& F, const Eigen::Vector3d& M, const Eigen::Vector3d& v,
+                               const Eigen::Vector3d& w, const Eigen::Quaterniond& q, double dt) {
+  if (!F.allFinite() || !M.allFinite() || !v.allFinite() || !w.allFinite() || !q.coeffs().allFinite() || !(dt > 0))
+    return;
+  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+  const Eigen::Vector3d h = R * J_.asDiagonal() * R.transpose() * w;
+  if (!observed_) {  // the momenta's low-passes start where they are (no step at the first tick)
+    v_lp_ = v;
+    h_lp_ = h;
+    observed_ = true;
+  }
   const double k = 1.0 - std::exp(-dt / c_.trim_time_constant_s);
-  F_trim_ += k * (F - F_trim_);
-  M_trim_ += k * (M - M_trim_);
+  F_lp_ += k * (F - F_lp_);
+  M_lp_ += k * (M - M_lp_);
+  v_lp_ += k * (v - v_lp_);
+  h_lp_ += k * (h - h_lp_);
+  v_last_ = v;
+  h_last_ = h;
+}
+
+void StalePoseDescent::hold(double now, const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Quaterniond& q,
+                            const Eigen::Vector3d& w, double age_s) {
+  active_ = true;
+  descending_ = false;
+  // Trim: the low-passed command less the part of it that accelerated the drone. The low-pass of
+  // the acceleration is the derivative of the low-passed velocity, (v - v_lp) / tau (the same for
+  // the angular momentum), and a change of command moves the drone thrust_increment_gain times as much.
+  const double kg = 1.0 / (c_.trim_time_constant_s * c_.thrust_increment_gain);
+  F_trim_ = F_lp_ - m_ * kg * (v_last_ - v_lp_);
+  M_trim_ = M_lp_ - kg * (h_last_ - h_lp_);
+  t_ = now;
+  t0_ = now;
+  touchdown_t_ = -1;
+  // The last estimate's velocities, at most what the drone flies (a wild estimate must not throw it).
+  v_ = v.allFinite() ? Eigen::Vector3d(v.cwiseMax(-2.0).cwiseMin(2.0)) : Eigen::Vector3d::Zero();
+  w_.setZero();
+  if (J_.minCoeff() > 0 && w.allFinite()) {
+    w_ = w;
+    const double n = w_.norm();
+    if (n > c_.max_angular_velocity_rad_s) w_ *= c_.max_angular_velocity_rad_s / n;
+  }
+  // From the last estimate to now at constant velocities.
+  p_ = p;
+  q_ = q;
+  carry_forward(p_, q_, v_, w_, age_s);
+  brake_axis_.setZero();
+  brake_left_rad_s_ = 0;
+  alpha_applied_.setZero();
+}
+
+void StalePoseDescent::descend(double now, double ground_z) {
+  if (!active_) return;
+  descending_ = true;
+  t0_ = now;
+  ground_z_ = ground_z;
+  touchdown_t_ = -1;
+  // Braking plan: a change of -w_ along w_, at most angular_deceleration_rad_s2.
+  const double n = w_.norm();
+  brake_axis_ = n > 0 ? Eigen::Vector3d(w_ / n) : Eigen::Vector3d::Zero();
+  brake_left_rad_s_ = n;
 }
 
 void StalePoseDescent::begin(double now, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
-                             const Eigen::Quaterniond& q, double ground_z) {
-  active_ = true;
-  t0_ = now;
-  t_ = now;
-  ground_z_ = ground_z;
-  touchdown_t_ = -1;
-  p_ = p;
-  // The last estimate's velocity, at most what the drone flies (a wild estimate must not throw it).
-  v_ = v.allFinite() ? Eigen::Vector3d(v.cwiseMax(-2.0).cwiseMin(2.0)) : Eigen::Vector3d::Zero();
-  q_ = q.normalized();
+                             const Eigen::Quaterniond& q, const Eigen::Vector3d& w, double age_s, double ground_z) {
+  hold(now, p, v, q, w, age_s);
+  descend(now, ground_z);
+}
+
+void StalePoseDescent::rotation_step(double dt, Eigen::Vector3d& M_brake) {
+  M_brake.setZero();
+  if (w_.squaredNorm() == 0 && alpha_applied_.squaredNorm() == 0) return;
+  // Commanded angular acceleration (world): -alpha along the brake axis until the whole change is commanded.
+  const double a = std::min(c_.angular_deceleration_rad_s2, brake_left_rad_s_ / dt);
+  brake_left_rad_s_ = std::max(0.0, brake_left_rad_s_ - a * dt);
+  const Eigen::Vector3d alpha_cmd = -a * brake_axis_;
+  // Euler's equation in the world frame at the predicted attitude: M = J_w alpha + w x (J_w w).
+  const Eigen::Matrix3d R = q_.toRotationMatrix();
+  const Eigen::Matrix3d Jw = R * J_.asDiagonal() * R.transpose();
+  M_brake = Jw * alpha_cmd + w_.cross(Jw * w_);
+  // The actuators deliver the commanded torque change with a first-order lag (torque_lag_s).
+  alpha_applied_ += (1.0 - std::exp(-dt / c_.torque_lag_s)) * (alpha_cmd - alpha_applied_);
+  if (brake_left_rad_s_ <= 0 && alpha_applied_.norm() * c_.torque_lag_s < 1e-6) alpha_applied_.setZero();
+  const Eigen::Vector3d w_next = w_ + alpha_applied_ * dt;
+  // Midpoint rotation: exact while the angular velocity changes linearly about a fixed world axis.
+  q_ = (rotation_quaternion(0.5 * (w_ + w_next) * dt) * q_).normalized();
+  w_ = w_next;
+  // The braking never reverses the rotation (the lag's tail ends at rest).
+  if (brake_axis_.squaredNorm() > 0 && w_.dot(brake_axis_) < 0) w_.setZero();
 }
 
 void StalePoseDescent::step(double dt, Eigen::Vector3d& F, Eigen::Vector3d& M) {
   t_ += dt;
-  Eigen::Vector3d a;
-  if (touchdown_t_ < 0) {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  if (!descending_) {
+    p_ += v_ * dt;  // hold: the velocities kept
+  } else if (touchdown_t_ < 0) {
     const Eigen::Vector3d goal(0, 0, -c_.descent_rate_m_s);
     a = (goal - v_) / dt;
     const double n = a.norm(), amax = c_.max_acceleration_m_s2;
@@ -77,12 +180,15 @@ void StalePoseDescent::step(double dt, Eigen::Vector3d& F, Eigen::Vector3d& M) {
   } else {
     a = Eigen::Vector3d(0, 0, -c_.ground_press_m_s2);  // predicted on the ground: press, do not float
   }
-  F = F_trim_ + m_ * a;
-  M = M_trim_;
+  Eigen::Vector3d M_brake;
+  rotation_step(dt, M_brake);
+  // Changes from the trim, scaled for the motors' true thrust change per modelled change.
+  F = F_trim_ + m_ * a / c_.thrust_increment_gain;
+  M = M_trim_ + M_brake / c_.thrust_increment_gain;
 }
 
 bool StalePoseDescent::expired(double now) const {
-  if (!active_) return false;
+  if (!active_ || !descending_) return false;
   if (now - t0_ >= c_.max_descent_s - 1e-9) return true;
   return touchdown_t_ >= 0 && t_ - touchdown_t_ >= c_.ground_hold_s - 1e-9;
 }
