@@ -64,6 +64,7 @@ void StalePoseDescent::reset() {
   h_lp_.setZero();
   v_last_.setZero();
   h_last_.setZero();
+  M_last_.setZero();
   F_trim_ = F_lp_;
   M_trim_.setZero();
   observed_ = false;
@@ -88,6 +89,7 @@ void StalePoseDescent::observe(const Eigen::Vector3d& F, const Eigen::Vector3d& 
   h_lp_ += k * (h - h_lp_);
   v_last_ = v;
   h_last_ = h;
+  M_last_ = M;
 }
 
 void StalePoseDescent::hold(double now, const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Quaterniond& q,
@@ -117,7 +119,16 @@ void StalePoseDescent::hold(double now, const Eigen::Vector3d& p, const Eigen::V
   carry_forward(p_, q_, v_, w_, age_s);
   brake_axis_.setZero();
   brake_left_rad_s_ = 0;
-  alpha_applied_.setZero();
+  // The last command's torque beyond the trim is still being delivered (torque_lag_s): the angular
+  // acceleration it gives decays from gain J_w^-1 (M_last - M_trim).
+  alpha_brake_.setZero();
+  alpha_carry_.setZero();
+  if (J_.minCoeff() > 0 && observed_) {
+    const Eigen::Matrix3d R = q_.toRotationMatrix();
+    const Eigen::Matrix3d Jw_inv = R * J_.cwiseInverse().asDiagonal() * R.transpose();
+    alpha_carry_ = c_.thrust_increment_gain * Jw_inv * (M_last_ - M_trim_);
+    if (!alpha_carry_.allFinite()) alpha_carry_.setZero();
+  }
 }
 
 void StalePoseDescent::descend(double now, double ground_z) {
@@ -126,9 +137,11 @@ void StalePoseDescent::descend(double now, double ground_z) {
   t0_ = now;
   ground_z_ = ground_z;
   touchdown_t_ = -1;
-  // Braking plan: a change of -w_ along w_, at most angular_deceleration_rad_s2.
-  const double n = w_.norm();
-  brake_axis_ = n > 0 ? Eigen::Vector3d(w_ / n) : Eigen::Vector3d::Zero();
+  // Braking plan: the change that cancels the angular velocity the drone will have once the last
+  // command's torque is delivered (w_ + alpha_carry torque_lag_s), at most angular_deceleration_rad_s2.
+  const Eigen::Vector3d w_end = w_ + alpha_carry_ * c_.torque_lag_s;
+  const double n = w_end.norm();
+  brake_axis_ = n > 0 ? Eigen::Vector3d(w_end / n) : Eigen::Vector3d::Zero();
   brake_left_rad_s_ = n;
 }
 
@@ -140,7 +153,7 @@ void StalePoseDescent::begin(double now, const Eigen::Vector3d& p, const Eigen::
 
 void StalePoseDescent::rotation_step(double dt, Eigen::Vector3d& M_brake) {
   M_brake.setZero();
-  if (w_.squaredNorm() == 0 && alpha_applied_.squaredNorm() == 0) return;
+  if (w_.squaredNorm() == 0 && alpha_brake_.squaredNorm() == 0 && alpha_carry_.squaredNorm() == 0) return;
   // Commanded angular acceleration (world): -alpha along the brake axis until the whole change is commanded.
   const double a = std::min(c_.angular_deceleration_rad_s2, brake_left_rad_s_ / dt);
   brake_left_rad_s_ = std::max(0.0, brake_left_rad_s_ - a * dt);
@@ -149,15 +162,22 @@ void StalePoseDescent::rotation_step(double dt, Eigen::Vector3d& M_brake) {
   const Eigen::Matrix3d R = q_.toRotationMatrix();
   const Eigen::Matrix3d Jw = R * J_.asDiagonal() * R.transpose();
   M_brake = Jw * alpha_cmd + w_.cross(Jw * w_);
-  // The actuators deliver the commanded torque change with a first-order lag (torque_lag_s).
-  alpha_applied_ += (1.0 - std::exp(-dt / c_.torque_lag_s)) * (alpha_cmd - alpha_applied_);
-  if (brake_left_rad_s_ <= 0 && alpha_applied_.norm() * c_.torque_lag_s < 1e-6) alpha_applied_.setZero();
-  const Eigen::Vector3d w_next = w_ + alpha_applied_ * dt;
+  // The actuators deliver a torque change with a first-order lag (torque_lag_s): the braking's
+  // rises, the last closed-loop command's decays.
+  const double decay = std::exp(-dt / c_.torque_lag_s);
+  alpha_brake_ += (1.0 - decay) * (alpha_cmd - alpha_brake_);
+  alpha_carry_ *= decay;
+  const Eigen::Vector3d w_next = w_ + (alpha_brake_ + alpha_carry_) * dt;
   // Midpoint rotation: exact while the angular velocity changes linearly about a fixed world axis.
   q_ = (rotation_quaternion(0.5 * (w_ + w_next) * dt) * q_).normalized();
   w_ = w_next;
-  // The braking never reverses the rotation (the lag's tail ends at rest).
-  if (brake_axis_.squaredNorm() > 0 && w_.dot(brake_axis_) < 0) w_.setZero();
+  // Braked: at rest once the whole change is delivered.
+  const double rest = 1e-6 / c_.torque_lag_s;
+  if (descending_ && brake_left_rad_s_ <= 0 && alpha_brake_.norm() < rest && alpha_carry_.norm() < rest) {
+    alpha_brake_.setZero();
+    alpha_carry_.setZero();
+    w_.setZero();
+  }
 }
 
 void StalePoseDescent::step(double dt, Eigen::Vector3d& F, Eigen::Vector3d& M) {

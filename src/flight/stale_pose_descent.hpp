@@ -111,14 +111,14 @@ class StalePoseDescent {
   Eigen::Vector3d J_;
   Eigen::Vector3d F_trim_, M_trim_;
   // Low-passed: commanded force and torque, velocity, angular momentum J_w w (world).
-  Eigen::Vector3d F_lp_, M_lp_, v_lp_, h_lp_, v_last_, h_last_;
+  Eigen::Vector3d F_lp_, M_lp_, v_lp_, h_lp_, v_last_, h_last_, M_last_;
   bool observed_ = false;
   bool active_ = false, descending_ = false;
   double t0_ = 0, ground_z_ = 0, t_ = 0, touchdown_t_ = -1;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d w_ = Eigen::Vector3d::Zero(), brake_axis_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d alpha_applied_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d alpha_brake_ = Eigen::Vector3d::Zero(), alpha_carry_ = Eigen::Vector3d::Zero();
   double brake_left_rad_s_ = 0;
 };
 
