@@ -203,6 +203,7 @@ void FlightLoop::arm_now(double now) {
   ever_armed_ = true;
   pid_.reset();
   shaper_.reset(pose_sample_.position_m, pose_sample_.orientation);  // set-points start where the drone is
+  shaper_.set_floor(z_armed_ - o_.setpoint_floor_below_arming_m);
   stale_.reset();
   ArmVector a(af_.arm_count());
   for (int i = 0; i < af_.arm_count(); ++i) a[i] = hw_.arm_position_rad[i];
@@ -223,6 +224,11 @@ Setpoint FlightLoop::flown_setpoint(double now, double dt) {
       log_.event(now, st.why);
     }
     sp = st.setpoint;
+  }
+  if (!floor_logged_ && !relaxation_landing() && sp.position_m.z() < shaper_.floor()) {
+    floor_logged_ = true;
+    log_event(now, "position set-point below the ground (more than %.2f m under the arming height): held there",
+              o_.setpoint_floor_below_arming_m);
   }
   return shaper_.step(sp, dt);
 }

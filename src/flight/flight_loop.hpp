@@ -76,6 +76,12 @@ struct FlightLoopOptions {
   SetpointShaperConfig shaper;
   // The stale-pose failsafe's descent in the air (flight/stale_pose_descent.hpp).
   StalePoseConfig stale_pose;
+  // The ground: no position set-point lies lower than this below the arming height. A source that
+  // goes below it (a --setpoints file, a set-point step that shifts the landing's last point
+  // underground) is held there; the drone rests on its legs instead of being pressed into the ground
+  // by an unbounded position error. Deeper than the take-off/landing's press (0.05 m) and than the
+  // relaxation landing's touchdown gap (0.10 m), which both rely on a set-point below the legs.
+  double setpoint_floor_below_arming_m = 0.15;
 };
 
 class OperatorLogic;
@@ -199,6 +205,7 @@ class FlightLoop {
   double z_armed_ = 0, t_first_armed_ = -1;
   int wrench_rejections_ = 0;
   bool wrench_prev_ = false;
+  bool floor_logged_ = false;  // the set-point floor's event, once per flight
   FailureDetector detector_;
   SetpointRelaxation* relax_ = nullptr;
   const char* landing_request_ = nullptr;

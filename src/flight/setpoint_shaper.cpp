@@ -84,10 +84,17 @@ bool SetpointShaper::orientation_consistent(const Setpoint& t, double dt, double
          predicted.angularDistance(t.orientation) <= angle_tol + 1e-9;
 }
 
+double SetpointShaper::floor_descent_limit(double dt) const {
+  if (!std::isfinite(floor_z_)) return std::numeric_limits<double>::infinity();
+  const double k = std::min(c_.gain_1_s, 0.5 / dt);
+  return braking_velocity(std::max(0.0, p_[2] - floor_z_), kBrakingShare * c_.max_acceleration_m_s2, k);
+}
+
 void SetpointShaper::shape_axis(double target, int i, double dt) {
   const double vmax = c_.max_velocity_m_s, amax = c_.max_acceleration_m_s2;
   const double k = std::min(c_.gain_1_s, 0.5 / dt);
-  const double vdes = std::clamp(braking_velocity(target - p_[i], kBrakingShare * amax, k), -vmax, vmax);
+  double vdes = std::clamp(braking_velocity(target - p_[i], kBrakingShare * amax, k), -vmax, vmax);
+  if (i == 2) vdes = std::max(vdes, -floor_descent_limit(dt));
   const double a = std::clamp((vdes - v_[i]) / dt, -amax, amax);
   const double v1 = v_[i] + a * dt;
   p_[i] += 0.5 * (v_[i] + v1) * dt;
@@ -119,20 +126,31 @@ Setpoint SetpointShaper::step(const Setpoint& t, double dt) {
   }
   Setpoint out = t;
   bool shaped = false;
+  // The floor: a lower target is held at it (the shaper then brakes onto it), and a descent faster
+  // than the one that stops there is shaped instead of followed.
+  Setpoint target = t;
+  if (target.position_m.z() < floor_z_) {
+    target.position_m.z() = floor_z_;
+    target.velocity_m_s.z() = std::max(0.0, target.velocity_m_s.z());
+    target.acceleration_m_s2.z() = std::max(0.0, target.acceleration_m_s2.z());
+  }
+  const double descent_limit = floor_descent_limit(dt);
   // Position, per axis: follow the target while it keeps the limits (or catch it when within capture_m),
   // else shape.
   const double amax = c_.max_acceleration_m_s2;
   for (int i = 0; i < 3; ++i) {
-    if (axis_consistent(t, i, dt, follow_p_[i] ? amax * dt * dt : c_.capture_m)) {
-      a_[i] = follow_p_[i] ? std::clamp(t.acceleration_m_s2[i], -amax, amax) : (t.velocity_m_s[i] - v_[i]) / dt;
+    const bool above_floor = i != 2 || target.velocity_m_s.z() >= -descent_limit - 1e-9;
+    if (above_floor && axis_consistent(target, i, dt, follow_p_[i] ? amax * dt * dt : c_.capture_m)) {
+      a_[i] = follow_p_[i] ? std::clamp(target.acceleration_m_s2[i], -amax, amax)
+                           : (target.velocity_m_s[i] - v_[i]) / dt;
       follow_p_[i] = true;
-      p_[i] = t.position_m[i];
-      v_[i] = t.velocity_m_s[i];
+      p_[i] = target.position_m[i];
+      v_[i] = target.velocity_m_s[i];
       continue;
     }
     follow_p_[i] = false;
     shaped = true;
-    shape_axis(t.position_m[i], i, dt);
+    shape_axis(target.position_m[i], i, dt);
   }
   out.position_m = p_;
   out.velocity_m_s = v_;

@@ -27,10 +27,17 @@
 //    once (a file's corner) is never overshot. Once the target is within
 //    capture_m / capture_rad of where the shaped set-point would be, with a
 //    velocity within a_max dt of its, it follows the target again.
+// The ground (set_floor, at arming: a depth under the arming height): no
+// set-point z lies below the floor z_f (a lower target is held at it), and
+// the set-point never descends faster than it can stop there,
+// v_z >= -sqrt(2 0.9 a_max (z - z_f)) (the same square-root law), in both
+// modes: a source that plans its descent towards a ground lower than the real
+// one (a file, a set-point step that shifted its landing) is braked in time.
 // Numbers: the airframe file's `flight: setpoint_shaper:` section. No
 // allocation.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <string>
 
 #include "flight/setpoint_trajectory.hpp"
@@ -71,6 +78,9 @@ class SetpointShaper {
   explicit SetpointShaper(const SetpointShaperConfig& c = {}) : c_(c) {}
   // Start at rest at a pose (arming: the measured pose).
   void reset(const Eigen::Vector3d& position_m, const Eigen::Quaterniond& orientation);
+  // The lowest set-point z (m, world); -infinity (the default) for none.
+  void set_floor(double z_m) { floor_z_ = z_m; }
+  double floor() const { return floor_z_; }
   // The set-point to fly this tick for the source's set-point `target`.
   Setpoint step(const Setpoint& target, double dt_s);
   bool following() const { return follow_p_[0] && follow_p_[1] && follow_p_[2] && follow_q_; }
@@ -81,6 +91,8 @@ class SetpointShaper {
   bool axis_consistent(const Setpoint& t, int axis, double dt, double position_tol) const;
   bool orientation_consistent(const Setpoint& t, double dt, double angle_tol) const;
   void shape_axis(double target, int axis, double dt);
+  // Fastest descent that still stops on the floor from the shaped set-point's height (m/s, >= 0).
+  double floor_descent_limit(double dt) const;
   void shape_orientation(const Eigen::Quaterniond& target, double dt);
 
   SetpointShaperConfig c_;
@@ -88,6 +100,7 @@ class SetpointShaper {
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d w_ = Eigen::Vector3d::Zero(), alpha_ = Eigen::Vector3d::Zero();
   bool follow_p_[3] = {false, false, false}, follow_q_ = false;
+  double floor_z_ = -std::numeric_limits<double>::infinity();
   long shaped_ticks_ = 0;
 };
 

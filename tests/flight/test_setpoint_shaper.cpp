@@ -182,6 +182,62 @@ TEST(SetpointShaper, AFileWithStepsAndCornersIsFlownWithinTheLimitsAndNeverPastI
 namespace momav {
 namespace {
 
+TEST(SetpointShaper, TheFloorHoldsALowerTargetAndBrakesADescentPlannedForALowerGround) {
+  SetpointShaperConfig c;
+  const double a = 0.9 * c.max_acceleration_m_s2, k = c.gain_1_s;
+  // A source that descends at 0.5 m/s from 1 m towards a ground 0.6 m lower than the real one; the floor
+  // is at -0.15 m (0.15 m under the arming height 0).
+  SetpointShaper s(c);
+  s.reset(Eigen::Vector3d(0, 0, 1), Eigen::Quaterniond::Identity());
+  s.set_floor(-0.15);
+  double min_z = 1e9, v_at_ground = 0;
+  bool passed_ground = false;
+  for (int n = 0; n < 250 * 10; ++n) {
+    const double t = n * kDt;
+    Setpoint src = at_rest(Eigen::Vector3d(0, 0, std::max(-0.6, 1.0 - 0.5 * t)));
+    if (1.0 - 0.5 * t > -0.6) src.velocity_m_s.z() = -0.5;
+    const Setpoint o = s.step(src, kDt);
+    min_z = std::min(min_z, o.position_m.z());
+    // Never faster down than the square-root law towards the floor allows (one tick of slack).
+    EXPECT_GE(o.velocity_m_s.z(), -braking_velocity(o.position_m.z() + 0.15, a, k) - c.max_acceleration_m_s2 * kDt - 1e-9)
+        << t;
+    EXPECT_LE(std::abs(o.acceleration_m_s2.z()), c.max_acceleration_m_s2 + 1e-12);
+    if (!passed_ground && o.position_m.z() <= 0.0) {
+      passed_ground = true;
+      v_at_ground = -o.velocity_m_s.z();
+    }
+  }
+  EXPECT_GE(min_z, -0.15 - 1e-9);   // never below the floor
+  EXPECT_NEAR(min_z, -0.15, 1e-3);  // and it gets there
+  EXPECT_TRUE(passed_ground);
+  // At the ground 0.15 m above the floor: at most sqrt(2 a (0.15 - d/2)), d = a / k^2.
+  EXPECT_LE(v_at_ground, std::sqrt(2 * a * (0.15 - 0.5 * a / (k * k))) + c.max_acceleration_m_s2 * kDt + 1e-9);
+  EXPECT_GT(v_at_ground, 0.2);  // braked, not stopped early
+
+  // A landing at 0.3 m/s that the floor allows until just under the ground is followed unchanged there.
+  SetpointShaper l(c);
+  l.reset(Eigen::Vector3d(0, 0, 0.5), Eigen::Quaterniond::Identity());
+  l.set_floor(-0.15);
+  Setpoint src = at_rest(Eigen::Vector3d(0, 0, 0.5));
+  // A source within the limits: speeding up at 0.5 m/s^2 (a hair less) to 0.3 m/s, then steady.
+  long followed = 0;
+  for (int n = 1; n <= 250 * 3; ++n) {
+    const double v0 = src.velocity_m_s.z();
+    const double v1 = std::max(-0.3, v0 - 0.999 * c.max_acceleration_m_s2 * kDt);
+    src.position_m.z() += 0.5 * (v0 + v1) * kDt;
+    src.velocity_m_s.z() = v1;
+    src.acceleration_m_s2.z() = (v1 - v0) / kDt;
+    const Setpoint o = l.step(src, kDt);
+    // 0.3 m/s stops on the floor from 0.3^2 / (2 a) = 0.1 m above it: followed down to z = -0.05.
+    if (src.position_m.z() > -0.04) {
+      EXPECT_NEAR(o.position_m.z(), src.position_m.z(), 1e-12) << n;
+      ++followed;
+    }
+    EXPECT_GE(o.position_m.z(), -0.15 - 1e-9);
+  }
+  EXPECT_GT(followed, 250);
+}
+
 TEST(FlightSections, ShaperAndStalePoseNumbersComeFromTheAirframeFileAndBadOnesNameTheField) {
   std::ifstream in(test::geometry("momav"));
   std::string text((std::istreambuf_iterator<char>(in)), {});

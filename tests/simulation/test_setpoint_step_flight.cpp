@@ -105,4 +105,30 @@ TEST(SetpointStepFlight, StepsUpAndSidewaysAreFlownToo) {
   }
 }
 
+TEST(SetpointStepFlight, ASetpointBelowTheGroundSetsTheDroneDownOnItsLegsInsteadOfPressingItIn) {
+  // Hover at 1 m, then a step to 0.6 m under the ground (a file in another frame, a wrong sign).
+  std::ostringstream csv;
+  csv << "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n0,0,0,1,0,0,0\n3,0,0,1,0,0,0\n3.001,0,0,-0.6,0,0,0\n"
+         "9,0,0,-0.6,0,0,0\n";
+  const SetpointFile file = SetpointFile::from_text(csv.str(), "below.csv");
+  SimFlight f(test::as_momav_fly_sim(), file);
+  f.run();
+  const FlightOutcome& o = f.outcome();
+  EXPECT_TRUE(o.outcome == "completed" || o.outcome == "landed") << o.outcome;
+  // The shaper stops on the floor 0.15 m under the ground: passing the ground it is at most as fast as
+  // the square-root law allows over the remaining 0.15 m at 0.9 x 0.5 m/s^2 (0.37 m/s), plus the PID's lag.
+  ASSERT_TRUE(o.impact_speed_m_s.has_value());
+  EXPECT_LT(*o.impact_speed_m_s, 0.45);
+  // The set-point never went below the floor, so the error never exceeded its depth by much.
+  double min_sp_z = 1e9;
+  for (const FlightLogRow& row : f.log().rows())
+    if (row.state == std::uint8_t(ArmState::Armed)) min_sp_z = std::min(min_sp_z, double(row.setpoint_position_m[2]));
+  EXPECT_GE(min_sp_z, -0.15 - 1e-3);  // the floor is under the measured arming height (0.1 mm noise)
+  EXPECT_LT(o.max_position_error_m, 0.2);
+  bool logged = false;
+  for (int k = 0; k < f.log().events(); ++k)
+    logged = logged || std::string(f.log().event_text(k)).find("below the ground") != std::string::npos;
+  EXPECT_TRUE(logged);
+}
+
 }  // namespace momav
