@@ -81,6 +81,7 @@ struct FlightLoopOptions {
   // underground) is held there; the drone rests on its legs instead of being pressed into the ground
   // by an unbounded position error. Deeper than the take-off/landing's press (0.05 m) and than the
   // relaxation landing's touchdown gap (0.10 m), which both rely on a set-point below the legs.
+  // Infinity: no floor (a simulated flight armed in the air, where the arming height is not the ground).
   double setpoint_floor_below_arming_m = 0.15;
 };
 

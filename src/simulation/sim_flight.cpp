@@ -1,6 +1,7 @@
 #include "simulation/sim_flight.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -159,6 +160,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   vo.loop = o.loop;
   vo.loop.auto_arm = !radio;
   vo.loop.gate_integrals_by_height = o.start_on_ground;
+  if (!o.start_on_ground) vo.loop.setpoint_floor_below_arming_m = std::numeric_limits<double>::infinity();
   vo.remote = radio ? o.remote : nullptr;
   vo.radio = radio;
   stack_ = std::make_unique<VehicleStack>(airframe_, hw_, *link_, pose, *flown, log_, vo);
