@@ -10,6 +10,7 @@
 #include "cli/common.hpp"
 #include "simulation/fault_injection.hpp"
 #include "simulation/sim_flight.hpp"
+#include "flight/realtime_thread.hpp"
 #include "flight/telemetry/telemetry_sender.hpp"
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
@@ -28,6 +29,8 @@ struct Args {
   double telemetry_rate_hz = 50;
   int repeat = 5;  // flights; per tick the least compute time
   std::vector<std::string> inject;  // motor-out:ARM@T_S | arm-jam:ARM@T_S: measure the failure reaction too
+  int realtime = 0;  // --realtime[=PRIO]: the flights on a SCHED_FIFO thread (flight/realtime_thread.hpp); 0 off
+  int cpu = -1;      // --cpu N
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -56,6 +59,16 @@ void run(const Args& a) {
   // least compute time, so a tick the OS preempted (another process on the
   // core) does not count as the loop's own cost.
   if (a.repeat < 1 || a.repeat > 100) throw InputError("", "--repeat", "must be from 1 to 100");
+  if (a.realtime != 0 && (a.realtime < 1 || a.realtime > 99))
+    throw InputError("", "--realtime", "the SCHED_FIFO priority must be 1..99 (leave --realtime out for normal scheduling)");
+  // The flights run on this thread: at real-time priority (and pinned) a tick is measured as the drone's
+  // computer would run it with --realtime, without the preemption by other processes that --repeat filters.
+  nlohmann::json realtime = nullptr;
+  if (a.realtime != 0 || a.cpu >= 0) {
+    enter_realtime({a.realtime, a.cpu});
+    realtime = {{"priority", a.realtime}, {"cpu", a.cpu >= 0 ? nlohmann::json(a.cpu) : nlohmann::json(nullptr)},
+                {"scheduling", current_scheduling()}};
+  }
   std::unique_ptr<SimFlight> f;
   std::unique_ptr<TelemetrySender> telemetry;
   std::vector<double> us, t_s;
@@ -106,6 +119,7 @@ void run(const Args& a) {
                 {"free_fraction_max", 1.0 - mx / period_us},
                 {"pass", ok},
                 {"fault", to_string(f->loop().fault())},
+                {"realtime", realtime},
                 {"after_failure", a.inject.empty() ? nlohmann::json(nullptr)
                                                    : nlohmann::json{{"ticks", after.size()},
                                                                     {"p99", quantile(after, 0.99)},
@@ -120,9 +134,10 @@ void run(const Args& a) {
                                                          {"errors", telemetry->errors()}}
                                         : nlohmann::json(nullptr)}});
   } else {
-    std::cout << fmt::format("flight loop ({} allocator, {} ticks of {}): compute per tick p50 {:.1f} us, p99 {:.1f} us, "
+    std::cout << fmt::format("flight loop ({} allocator, {} ticks of {}{}): compute per tick p50 {:.1f} us, p99 {:.1f} us, "
                              "max {:.1f} us\n",
-                             a.allocator, us.size(), a.trajectory, p50, p99, mx)
+                             a.allocator, us.size(), a.trajectory,
+                             realtime.is_null() ? "" : ", " + realtime["scheduling"].get<std::string>(), p50, p99, mx)
               << fmt::format("worst tick as measured (any run, preemption included): {:.1f} us{}\n", worst_us,
                              a.repeat > 1 ? " (--repeat 1 for the max of one run)" : "")
               << fmt::format("{:.0f} Hz period {:.0f} us: {:.1f} % free at p99 ({:.1f} % at max) -> {}\n", a.rate,
@@ -158,6 +173,11 @@ void setup(CLI::App& parent) {
   c->add_option("--inject", a->inject,
                  "inject a failure, motor-out:ARM@T_S or arm-jam:ARM@T_S (repeatable): measures the ticks of the "
                  "failure reaction too (each must fit in the period)");
+  c->add_flag("--realtime{" + std::to_string(kDefaultRealtimePriority) + "}", a->realtime,
+              "fly on a SCHED_FIFO thread at priority PRIO (--realtime=PRIO, default " +
+                  std::to_string(kDefaultRealtimePriority) +
+                  "), memory locked, as `momav fly --realtime`; needs root, CAP_SYS_NICE or an rtprio limit");
+  c->add_option("--cpu", a->cpu, "pin the flights' thread to this CPU (with or without --realtime)");
   c->callback([a] { run(*a); });
 }
 

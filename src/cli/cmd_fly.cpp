@@ -62,8 +62,6 @@ struct Args {
   int cpu = -1;      // --cpu N
 };
 
-// Below the kernel's threaded interrupt handlers (SCHED_FIFO 50), which the I2C transfers of every tick wait for.
-constexpr int kDefaultRealtimePriority = 40;
 
 // The live telemetry stream, when --telemetry is given.
 std::unique_ptr<TelemetrySender> make_telemetry(const Args& a, FlightLoop& loop) {

@@ -17,6 +17,10 @@
 
 namespace momav::flight {
 
+// The default SCHED_FIFO priority: below the kernel's threaded interrupt handlers (50), which the
+// I2C transfers of each tick wait for.
+inline constexpr int kDefaultRealtimePriority = 40;
+
 struct RealtimeOptions {
   int priority = 0;  // SCHED_FIFO priority 1..99; 0: leave the scheduling as it is
   int cpu = -1;      // pin the thread to this CPU; -1: any

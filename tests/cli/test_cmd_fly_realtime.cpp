@@ -79,3 +79,25 @@ TEST(CmdFlyRealtime, PermittedRunsAtFifoAndReportsOverruns) {
   const auto n = run_momav(kPaced + "--json");
   EXPECT_TRUE(nlohmann::json::parse(n.out)["realtime"].is_null());
 }
+
+// `momav bench fly --realtime`: the benchmark's flights on the same SCHED_FIFO thread, so its worst
+// tick (--repeat 1) is the one the drone's computer would see under `momav fly --realtime`.
+TEST(CmdFlyRealtime, BenchFlyRunsItsFlightsAtFifoWhenPermitted) {
+  for (const char* args : {"--realtime=0", "--realtime=100", "--cpu 100000"}) {
+    const auto r = run_momav(std::string("bench fly --trajectory hold --repeat 1 ") + args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << args << "\n" << r.err;
+  }
+  const auto r = run_momav("bench fly --trajectory hold --repeat 1 --realtime=15 --cpu 0 --json");
+  if (r.status == 2 && r.err.find("not permitted") != std::string::npos)
+    GTEST_SKIP() << "real-time priorities not permitted here: " << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["realtime"]["scheduling"], "SCHED_FIFO 15");
+  EXPECT_EQ(j["realtime"]["cpu"], 0);
+  // One run: the worst tick is the max of the per-tick compute times.
+  EXPECT_DOUBLE_EQ(j["worst_tick_us"].get<double>(), j["compute_us"]["max"].get<double>());
+  const auto n = run_momav("bench fly --trajectory hold --repeat 1 --json");
+  ASSERT_EQ(n.status, 0) << n.err;
+  EXPECT_TRUE(nlohmann::json::parse(n.out)["realtime"].is_null());
+}
