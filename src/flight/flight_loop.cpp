@@ -225,7 +225,9 @@ Setpoint FlightLoop::flown_setpoint(double now, double dt) {
     }
     sp = st.setpoint;
   }
-  if (!floor_logged_ && !relaxation_landing() && sp.position_m.z() < shaper_.floor()) {
+  // The event for a source that goes under the floor (by more than 1 cm: the sticks' lowest set-point, 0.15 m
+  // under the motion capture's zero, lies on it within the arming height's noise).
+  if (!floor_logged_ && !relaxation_landing() && sp.position_m.z() < shaper_.floor() - 0.01) {
     floor_logged_ = true;
     log_event(now, "position set-point below the ground (more than %.2f m under the arming height): held there",
               o_.setpoint_floor_below_arming_m);
