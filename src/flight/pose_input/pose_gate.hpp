@@ -27,7 +27,11 @@ struct PoseGateOptions {
   double volume_min_m[3] = {-10.0, -10.0, -1.0};
   double volume_max_m[3] = {10.0, 10.0, 10.0};
   double max_speed_m_s = 5.0;       // no faster than this: beyond the drone's reach
-  double max_rate_rad_s = 12.0;     // ~690 deg/s
+  // A tumble must stay visible: after a second motor failure (10 N copy, orientation sweep) the simulated
+  // drone turned at 18.7 rad/s and a 12 rad/s gate rejected every frame of it, so the loop went
+  // open-loop mid-tumble and fell. 40 rad/s (2300 deg/s) is twice that, and still rejects an
+  // orientation glitch of more than 12 deg in one 240 Hz frame.
+  double max_rate_rad_s = 40.0;
   double jump_margin_m = 0.02;      // noise allowance per frame
   double jump_margin_rad = 0.035;   // 2 deg
 };

@@ -1,7 +1,7 @@
 // The pose gate in front of the estimator: a frame is used only when finite,
 // inside the flight volume, newer than the last one used and reachable from it
 // at the drone's top speed plus the noise margin. Numbers from the options
-// (5 m/s, 12 rad/s, 0.02 m, 0.035 rad), frames at 240 Hz.
+// (5 m/s, 40 rad/s, 0.02 m, 0.035 rad), frames at 240 Hz.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,4 +71,20 @@ TEST(PoseGate, AJumpIsRejectedUntilItBecomesReachable) {
   const Eigen::Quaterniond flip(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
   EXPECT_EQ(g.check(frame(k++, Eigen::Vector3d(0, 0, 1), flip), 0), PoseRejection::Jump);
   EXPECT_EQ(g.counts().jump, 2);
+}
+
+// A tumble is a pose to fly on, not a glitch: a drone turning at 25 rad/s (a second motor failure's
+// transient reached 18.7 rad/s in simulation) passes every frame; a one-frame orientation glitch of
+// 15 deg, beyond 40 rad/s x 1/240 s + 2 deg = 11.5 deg, does not.
+TEST(PoseGate, ATumbleIsAcceptedAndAnOrientationGlitchIsNot) {
+  PoseGate g;
+  const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, -0.5).normalized();
+  const double rate = 25.0;
+  auto q_at = [&](double t) { return Eigen::Quaterniond(Eigen::AngleAxisd(rate * t, axis)); };
+  long k = 0;
+  for (; k < 240; ++k) EXPECT_EQ(g.check(frame(k, Eigen::Vector3d(0, 0, 1), q_at(k * kFrame)), 0), PoseRejection::None) << k;
+  const Eigen::Quaterniond glitch = q_at(k * kFrame) * Eigen::Quaterniond(Eigen::AngleAxisd(15 * M_PI / 180, Eigen::Vector3d::UnitX()));
+  EXPECT_EQ(g.check(frame(k, Eigen::Vector3d(0, 0, 1), glitch), 0), PoseRejection::Jump);
+  ++k;
+  EXPECT_EQ(g.check(frame(k, Eigen::Vector3d(0, 0, 1), q_at(k * kFrame)), 0), PoseRejection::None);
 }
