@@ -178,20 +178,23 @@ RemoteConfig remote_config(const Args& a) {
 
 // Detected actuator failures (flight/failure_detector.hpp): at_s is the
 // injection time when the simulation injected that failure, else the onset
-// of the symptom.
+// of the symptom (i2c_link: the first failed transfer); reason telemetry or
+// i2c_link (then address, the lost arm board's).
 nlohmann::json detected_failures_json(const FailureDetector& det, const std::vector<InjectedFailure>& injected) {
   nlohmann::json out = nlohmann::json::array();
   for (int k = 0; k < det.detected_count(); ++k) {
     const DetectedFailure& f = det.detected(k);
     double at = f.onset_s;
     for (const InjectedFailure& i : injected)
-      if (i.applied && i.arm == f.arm && i.kind == f.kind) at = i.at_s;
+      if (f.source == FailureSource::Telemetry && i.applied && i.arm == f.arm && i.kind == f.kind) at = i.at_s;
     nlohmann::json j = {{"kind", f.kind == FailureKind::MotorOut ? "motor-out" : "arm-jam"},
                         {"arm", f.arm},
                         {"at_s", at},
                         {"detected_at_s", f.detected_at_s},
                         {"symptom_onset_s", f.onset_s}};
     if (f.kind == FailureKind::ArmJam) j["jam_angle_rad"] = f.jam_angle_rad;
+    j["reason"] = to_string(f.source);
+    if (f.source == FailureSource::I2cLink) j["address"] = fmt::format("0x{:02x}", f.address);
     out.push_back(j);
   }
   return out;

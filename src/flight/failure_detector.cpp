@@ -6,8 +6,20 @@
 namespace momav::flight {
 using namespace momav::core;
 
+const char* to_string(FailureSource s) { return s == FailureSource::I2cLink ? "i2c_link" : "telemetry"; }
+
+bool FailureDetector::declare_jammed(int arm, double angle, double onset, double now, FailureSource source,
+                                     int address) {
+  if (arm < 0 || arm >= hw::kMaxArmSlots || failures_.jammed(arm) || failures_.motor_failed(arm) ||
+      count_ >= kMaxDetected)
+    return false;
+  failures_.jam_arm(arm, angle);
+  detected_[std::size_t(count_++)] = {FailureKind::ArmJam, arm, onset, now, angle, source, address};
+  return true;
+}
+
 bool FailureDetector::update(double now, const hw::ArmArray& u_cmd, const hw::ArmArray& sp,
-                             const hw::HardwareState& tm) {
+                             const hw::HardwareState& tm, bool stale_motors, std::uint32_t stale_arms) {
   if (!init_) {
     motor_since_.fill(-1);
     arm_since_.fill(-1);
@@ -23,7 +35,7 @@ bool FailureDetector::update(double now, const hw::ArmArray& u_cmd, const hw::Ar
     if (u < c_.motor_min_throttle) above_since_[k] = -1;
     else if (above_since_[k] < 0) above_since_[k] = now;
     const bool spun_up = above_since_[k] >= 0 && now - above_since_[k] >= c_.motor_spinup_s - 1e-9;
-    const bool motor_bad = check && !failures_.motor_failed(i) && spun_up &&
+    const bool motor_bad = check && !stale_motors && !failures_.motor_failed(i) && spun_up &&
                            tm.motor.rpm[k] < c_.motor_min_rpm_per_throttle * u &&
                            tm.motor.current_A[k] < c_.motor_min_current_per_throttle_A * u;
     if (!motor_bad) {
@@ -42,7 +54,8 @@ bool FailureDetector::update(double now, const hw::ArmArray& u_cmd, const hw::Ar
     if (have_prev_) err = std::min(err, std::abs(prev_setpoint_[k] - a));
     const double speed =
         have_prev_ && now > prev_t_ ? std::abs(a - prev_angle_[k]) / (now - prev_t_) : 0.0;
-    const bool arm_bad = check && !failures_.jammed(i) && !failures_.motor_failed(i) && std::isfinite(a) &&
+    const bool arm_stale = (stale_arms >> i) & 1u;
+    const bool arm_bad = check && !arm_stale && !failures_.jammed(i) && !failures_.motor_failed(i) && std::isfinite(a) &&
                          err > c_.arm_max_error_rad && speed < c_.arm_stalled_speed_rad_s;
     if (!arm_bad) {
       arm_since_[k] = -1;

@@ -304,17 +304,47 @@ void FlightLoop::end_of_setpoints(double now) {
   }
 }
 
+// Each board is written and read on its own, so one that fails keeps none of the others from their
+// commands. A lost arm board is tried only every i2c_lost_board_retry_s.
 void FlightLoop::outputs_and_telemetry(double now) {
-  link_failed_this_tick_ = false;
+  for (BoardLink& b : boards_) {
+    b.failed_now = b.read_ok = false;
+    b.skip = b.lost && now < b.next_retry - 1e-9;
+    if (b.lost && !b.skip) b.next_retry = now + o_.i2c_lost_board_retry_s;
+  }
   write_outputs(now);
-  if (arming_.fault() != Fault::I2cFailure) check_link(link_.read_state(hw_), now);
-  if (link_failed_this_tick_) {
-    ++link_failed_ticks_;
-  } else if (link_fail_since_ >= 0) {
-    log_event(now, "I2C transfers succeed again after %d failed tick(s) (%.0f ms)", link_failed_ticks_,
-              1e3 * (now - link_fail_since_));
-    link_fail_since_ = -1;
-    link_failed_ticks_ = 0;
+  if (arming_.fault() != Fault::I2cFailure) read_telemetry(now);
+  const auto& c = link_.codec().config();
+  for (int board = 0; board <= c.arm_controller_count; ++board) {
+    BoardLink& b = boards_[std::size_t(board)];
+    if (b.failed_now) {
+      ++b.failed_ticks;
+    } else if (!b.skip && b.fail_since >= 0) {
+      const int addr = board == 0 ? c.motor_address : c.arm_controllers[std::size_t(board - 1)].address;
+      if (b.lost)
+        log_event(now, "I2C arm board 0x%02x answers again after %d failed tick(s) (%.0f ms): its arms stay flown as "
+                  "jammed (latched)", addr, b.failed_ticks, 1e3 * (now - b.fail_since));
+      else
+        log_event(now, "I2C transfers succeed again after %d failed tick(s) (%.0f ms) to 0x%02x", b.failed_ticks,
+                  1e3 * (now - b.fail_since), addr);
+      b.fail_since = -1;
+      b.failed_ticks = 0;
+    }
+  }
+}
+
+void FlightLoop::read_telemetry(double now) {
+  BoardLink& m = boards_[0];
+  const hw::LinkError e = link_.read_motor_state(hw_);
+  m.read_ok = !e.failed;
+  check_link(0, e, now);
+  for (int k = 0; k < link_.codec().config().arm_controller_count; ++k) {
+    BoardLink& b = boards_[std::size_t(1 + k)];
+    if (arming_.fault() == Fault::I2cFailure) return;
+    if (b.skip) continue;
+    const hw::LinkError ek = link_.read_arm_state(k, hw_);
+    b.read_ok = !ek.failed;
+    check_link(1 + k, ek, now);
   }
 }
 
@@ -322,7 +352,15 @@ void FlightLoop::outputs_and_telemetry(double now) {
 // the degraded airframe can still hover.
 void FlightLoop::detect_failures(double now) {
   const int known = detector_.detected_count();
-  if (!(arming_.armed() && arming_.fault() == Fault::None && detector_.update(now, throttle_, arm_sp_, hw_))) return;
+  const auto& c = link_.codec().config();
+  std::uint32_t stale_arms = 0;
+  for (int k = 0; k < c.arm_controller_count; ++k)
+    if (!boards_[std::size_t(1 + k)].read_ok)
+      for (int arm : c.arm_controllers[std::size_t(k)].slot_arms)
+        if (arm >= 0) stale_arms |= 1u << arm;
+  if (!(arming_.armed() && arming_.fault() == Fault::None &&
+        detector_.update(now, throttle_, arm_sp_, hw_, !boards_[0].read_ok, stale_arms)))
+    return;
   alloc_.set_failures(detector_.failures());
   if (relax_) relax_->on_failures(detector_.failures(), now, log_);
   for (int k = known; k < detector_.detected_count(); ++k) {
@@ -453,23 +491,54 @@ void FlightLoop::cut(double now) {
   }
 }
 
-// A failed transfer: a fault at start-up or after i2c_failure_hold_s of failing ticks; before that it is
-// logged (the first of a run) and retried on the next tick.
-void FlightLoop::check_link(const hw::LinkError& e, double now) {
+// A failed transfer: a fault at start-up or after i2c_failure_hold_s of failing ticks to that board;
+// before that it is logged (the first of a run) and retried on the next tick. An arm board that fails
+// for the hold time in the air is lost instead: its arms are flown as jammed (lose_arm_board).
+void FlightLoop::check_link(int board, const hw::LinkError& e, double now) {
   if (!e.failed) return;
-  link_failed_this_tick_ = true;
+  BoardLink& b = boards_[std::size_t(board)];
+  b.failed_now = true;
+  if (b.lost) return;  // already flown as jammed arms; retried at its own rate
   char d[120];
   e.describe(d, sizeof d);
   if (starting_) return latch(Fault::I2cFailure, now, d);
-  if (link_fail_since_ < 0) {
-    link_fail_since_ = now;
-    log_event(now, "I2C %s: retried each tick, a fault if transfers fail for %.0f ms", d, 1e3 * o_.i2c_failure_hold_s);
+  if (b.fail_since < 0) {
+    b.fail_since = now;
+    log_event(now, "%s: retried each tick, a fault if transfers fail for %.0f ms%s", d, 1e3 * o_.i2c_failure_hold_s,
+              board > 0 && airborne() ? " (an arm board in the air: its arms are then flown as jammed)" : "");
   }
-  if (now - link_fail_since_ >= o_.i2c_failure_hold_s - 1e-9) {
+  if (now - b.fail_since >= o_.i2c_failure_hold_s - 1e-9) {
     char why[200];
-    std::snprintf(why, sizeof why, "%s (transfers failing for %.0f ms)", d, 1e3 * (now - link_fail_since_));
+    std::snprintf(why, sizeof why, "%s (transfers failing for %.0f ms)", d, 1e3 * (now - b.fail_since));
+    if (board > 0 && airborne() && arming_.fault() == Fault::None) return lose_arm_board(board - 1, now);
     latch(Fault::I2cFailure, now, why);
   }
+}
+
+// The board's firmware drives its two arms to the last set-points it received for as long as it is
+// powered: they are jammed there (the last set-points delivered; before any, the last measured angles).
+void FlightLoop::lose_arm_board(int k, double now) {
+  BoardLink& b = boards_[std::size_t(1 + k)];
+  b.lost = true;
+  b.next_retry = now + o_.i2c_lost_board_retry_s;
+  const hw::ArmControllerConfig& c = link_.codec().config().arm_controllers[std::size_t(k)];
+  hw_.arm_watchdog[k] = false;  // not read any more: a stale flag would hide the others' rises
+  int arms[2] = {-1, -1};
+  double angle[2] = {0, 0};
+  int n = 0;
+  for (int arm : c.slot_arms) {
+    if (arm < 0 || arm >= af_.arm_count()) continue;
+    const double a = (wire_arm_sp_known_ >> arm) & 1u ? wire_arm_sp_[std::size_t(arm)] : hw_.arm_position_rad[std::size_t(arm)];
+    detector_.declare_jammed(arm, a, b.fail_since, now, FailureSource::I2cLink, c.address);
+    arms[n] = arm;
+    angle[n++] = a;
+  }
+  log_event(now,
+            "FAILURE arm board 0x%02x lost in the air (failing for %.0f ms): its firmware holds arms %d, %d at the last "
+            "set-points %.4f, %.4f rad: flown as jammed (latched), retried every %.0f ms",
+            c.address, 1e3 * (now - b.fail_since), arms[0], arms[1], angle[0], angle[1], 1e3 * o_.i2c_lost_board_retry_s);
+  alloc_.set_failures(detector_.failures());
+  if (relax_) relax_->on_failures(detector_.failures(), now, log_);
 }
 
 bool FlightLoop::start(double now) {
@@ -486,7 +555,7 @@ bool FlightLoop::start(double now) {
     latch(Fault::I2cFailure, now, d);
     return false;
   }
-  check_link(link_.read_state(hw_), now);
+  read_telemetry(now);
   if (arming_.fault() != Fault::None) return false;
   arm_sp_ = hw_.arm_position_rad;
   have_arm_sp_ = true;
@@ -508,9 +577,27 @@ void FlightLoop::request_disarm() {
 
 void FlightLoop::write_outputs(double now) {
   if (arming_.state() != ArmState::Armed) throttle_.fill(0.0);
-  check_link(link_.write_throttles(throttle_), now);
-  if (arming_.fault() == Fault::I2cFailure) return;
-  check_link(link_.write_arm_setpoints(arm_sp_), now);
+  check_link(0, link_.write_throttles(throttle_), now);
+  const auto& c = link_.codec().config();
+  const core::ActuatorFailures& f = detector_.failures();
+  for (int k = 0; k < c.arm_controller_count; ++k) {
+    if (arming_.fault() == Fault::I2cFailure) return;
+    BoardLink& b = boards_[std::size_t(1 + k)];
+    if (b.skip) continue;
+    const auto& arms = c.arm_controllers[std::size_t(k)].slot_arms;
+    if (b.lost)  // the jam angles (the allocator holds jammed arms there too)
+      for (int arm : arms)
+        if (arm >= 0 && f.jammed(arm)) arm_sp_[std::size_t(arm)] = f.jam_angle_rad[std::size_t(arm)];
+    std::array<double, 2> sent{};
+    const hw::LinkError e = link_.write_arm_setpoints(k, arm_sp_, &sent);
+    if (!e.failed)
+      for (int slot = 0; slot < 2; ++slot)
+        if (arms[std::size_t(slot)] >= 0) {
+          wire_arm_sp_[std::size_t(arms[std::size_t(slot)])] = sent[std::size_t(slot)];
+          wire_arm_sp_known_ |= 1u << arms[std::size_t(slot)];
+        }
+    check_link(1 + k, e, now);
+  }
 }
 
 void FlightLoop::shutdown() {

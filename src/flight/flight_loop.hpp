@@ -12,20 +12,34 @@
 //
 // Failsafes that cut (each latches a Fault, sends throttle 0 at once and on
 // every later tick, and prints one log line):
-//   I2C write/read failures or short transfers on every tick for
+//   I2C write/read failures or short transfers to a board on every tick for
 //   i2c_failure_hold_s (a failed transfer is retried on the next tick; the
-//   boards keep the last commands meanwhile), or any at start-up; stale pose
+//   boards keep the last commands meanwhile, and each board is talked to on its
+//   own), or any at start-up; except an arm board in the air (below); stale pose
 //   while not airborne;
 //   allocator fault (max_fail; while a detected failure's reaction runs, an
 //   unproducible wrench is answered best-effort and does not count, so only
 //   non-finite solves can reach it); a controller's watchdog flag raised
 //   watchdog_max_raises times within watchdog_window_s; battery below
 //   min_battery_V for low_battery_hold_s; SIGINT/SIGTERM.
+// An arm board lost in the air (its transfers failing for i2c_failure_hold_s while
+// airborne): its firmware keeps driving its two arms to the last set-point it
+// received (mcu_servo.ino has no I2C time-out), and the motor board is a separate
+// device, so the drone has two jammed arms at those set-points and all its motors.
+// They are declared jammed there (a detected failure, source i2c_link), the
+// allocator and the set-point relaxation take them as any jam (hover on where the
+// degraded airframe can, else land). Latched: a board that answers again stays
+// jammed (a link that failed for 0.2 s is not trusted, and the allocator is not
+// switched back and forth by a loose connector); it is retried every
+// i2c_lost_board_retry_s with the jam angles, which also brings the arms back there
+// should the board have restarted (its set-points then start at 0).
 // Failsafes that land (latched, logged, failsafe() names them):
 //   stale pose in the air (no pose update for stale_pose_s while airborne): the
 //   open-loop descent of flight/stale_pose_descent.hpp, then disarm; a pose
 //   back during it lands under control (the relaxation's landing).
+#include <array>
 #include <chrono>
+#include <cstdint>
 
 #include "core/airframe.hpp"
 #include "flight/allocation/allocator.hpp"
@@ -70,6 +84,9 @@ struct FlightLoopOptions {
   // between. Below the motor board's own signal-loss stop (250 ms, docs/hardware-protocol), which
   // stops the motors anyway once writes fail for longer.
   double i2c_failure_hold_s = 0.2;
+  // A lost arm board (above) is retried this often, not every tick: a transfer that times out
+  // instead of failing at once (a board holding the clock line) then costs one tick in 25.
+  double i2c_lost_board_retry_s = 0.1;
   // Plausibility of every pose before the estimator and the controllers see it (pose_input/pose_gate.hpp).
   PoseGateOptions pose_gate;
   // Every set-point passes this shaper before the pose controller (flight/setpoint_shaper.hpp).
@@ -129,6 +146,8 @@ class FlightLoop {
   // A failsafe that lands instead of cutting ("stale_pose"), latched; nullptr: none.
   const char* failsafe() const { return failsafe_; }
   bool stale_pose_descent() const { return stale_.active(); }
+  // Arm controller k (hardware file order) lost in the air and flown as two jammed arms (latched).
+  bool arm_board_lost(int controller) const { return boards_[std::size_t(1 + controller)].lost; }
   // Poses rejected before the estimator (non-finite, outside the volume, not advancing, a jump).
   const PoseRejectionCounts& pose_rejections() const { return gate_.counts(); }
   // After a detected failure: relax the orientation set-point or land
@@ -161,7 +180,10 @@ class FlightLoop {
   bool keep_going(double now) const;
 
   void latch(Fault f, double now, const char* detail);
-  void check_link(const hw::LinkError& e, double now);
+  // board: 0 the motor controller, 1 + k arm controller k.
+  void check_link(int board, const hw::LinkError& e, double now);
+  void lose_arm_board(int controller, double now);
+  void read_telemetry(double now);
   void write_outputs(double now);
   void cut(double now);
   void arm_now(double now);
@@ -208,9 +230,18 @@ class FlightLoop {
   SetpointShaper shaper_;
   bool rejection_logged_[8] = {};
   bool hangup_seen_ = false;
-  bool link_failed_this_tick_ = false;
-  double link_fail_since_ = -1;  // first tick of the current run of failed transfers; -1: none
-  int link_failed_ticks_ = 0;
+  struct BoardLink {
+    bool failed_now = false;  // a transfer failed this tick
+    bool read_ok = false;     // its telemetry was read this tick
+    bool skip = false;        // lost and not due for a retry this tick
+    double fail_since = -1;   // first tick of the current run of failed transfers; -1: none
+    int failed_ticks = 0;
+    bool lost = false;        // an arm board flown as jammed arms (latched)
+    double next_retry = 0;
+  };
+  std::array<BoardLink, 1 + hw::kMaxArmControllers> boards_{};
+  hw::ArmArray wire_arm_sp_{};  // the last arm set-points delivered to the boards
+  std::uint32_t wire_arm_sp_known_ = 0;  // bit i: arm i's has been
   bool starting_ = false;        // start(): a failure is a fault at once
   StalePoseDescent stale_;
   const char* failsafe_ = nullptr;

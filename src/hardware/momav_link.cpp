@@ -43,36 +43,53 @@ LinkError MomavLink::write_throttles(const ArmArray& throttle) {
   return check(addr, true, bus_.write(addr, p.data(), n), n);
 }
 
+LinkError MomavLink::write_arm_setpoints(int k, const ArmArray& angle, std::array<double, 2>* sent) {
+  const ArmSetpointPacket p = codec_.encode_arm_setpoints(k, angle);
+  if (sent) *sent = codec_.decode_arm_setpoints(p);
+  const auto addr = codec_.config().arm_controllers[std::size_t(k)].address;
+  return check(addr, true, bus_.write(addr, p.data(), int(p.size())), int(p.size()));
+}
+
 LinkError MomavLink::write_arm_setpoints(const ArmArray& angle) {
   for (int k = 0; k < codec_.config().arm_controller_count; ++k) {
-    const ArmSetpointPacket p = codec_.encode_arm_setpoints(k, angle);
-    const auto addr = codec_.config().arm_controllers[k].address;
-    const LinkError e = check(addr, true, bus_.write(addr, p.data(), int(p.size())), int(p.size()));
+    const LinkError e = write_arm_setpoints(k, angle);
     if (e.failed) return e;
   }
   return {};
 }
 
-LinkError MomavLink::read_state(HardwareState& out) {
+LinkError MomavLink::read_motor_state(HardwareState& out) {
   const auto& c = codec_.config();
   TelemetryPacket t{};
   const int n = codec_.telemetry_bytes();
-  LinkError e = check(c.motor_address, false, bus_.read(c.motor_address, t.data(), n), n);
+  const LinkError e = check(c.motor_address, false, bus_.read(c.motor_address, t.data(), n), n);
+  if (!e.failed) out.motor = codec_.decode_telemetry(t);
+  return e;
+}
+
+LinkError MomavLink::read_arm_state(int k, HardwareState& out) {
+  const auto& c = codec_.config();
+  ArmStatePacket p{};
+  const auto addr = c.arm_controllers[std::size_t(k)].address;
+  const LinkError e = check(addr, false, bus_.read(addr, p.data(), int(p.size())), int(p.size()));
   if (e.failed) return e;
-  out.motor = codec_.decode_telemetry(t);
-  for (int k = 0; k < c.arm_controller_count; ++k) {
-    ArmStatePacket p{};
-    const auto addr = c.arm_controllers[k].address;
-    e = check(addr, false, bus_.read(addr, p.data(), int(p.size())), int(p.size()));
+  const ArmControllerState s = codec_.decode_arm_state(p);
+  for (int slot = 0; slot < 2; ++slot) {
+    const int arm = c.arm_controllers[std::size_t(k)].slot_arms[std::size_t(slot)];
+    if (arm < 0) continue;
+    out.arm_position_rad[std::size_t(arm)] = s.position_rad[slot];
+    out.arm_output[std::size_t(arm)] = s.output[slot];
+  }
+  out.arm_watchdog[k] = s.watchdog;
+  return e;
+}
+
+LinkError MomavLink::read_state(HardwareState& out) {
+  LinkError e = read_motor_state(out);
+  if (e.failed) return e;
+  for (int k = 0; k < codec_.config().arm_controller_count; ++k) {
+    e = read_arm_state(k, out);
     if (e.failed) return e;
-    const ArmControllerState s = codec_.decode_arm_state(p);
-    for (int slot = 0; slot < 2; ++slot) {
-      const int arm = c.arm_controllers[k].slot_arms[slot];
-      if (arm < 0) continue;
-      out.arm_position_rad[std::size_t(arm)] = s.position_rad[slot];
-      out.arm_output[std::size_t(arm)] = s.output[slot];
-    }
-    out.arm_watchdog[k] = s.watchdog;
   }
   return {};
 }

@@ -1,8 +1,10 @@
 #pragma once
 // Talking to the MOMAV controllers (the real drone: four) over an I2cBus: one cycle writes the
 // throttles and arm set-points and reads telemetry and arm states. Every
-// transfer is checked for errors and exact length; the first failure stops
-// the cycle and is reported (the flight loop latches it). No allocation.
+// transfer is checked for errors and exact length. The per-board calls talk to one
+// board each, so the flight loop can go on with the others when one fails; the
+// all-board calls stop at the first failure and report it. No allocation.
+#include <array>
 #include <cstdint>
 
 #include "hardware/i2c_bus.hpp"
@@ -44,6 +46,13 @@ class MomavLink {
   LinkError write_throttles(const ArmArray& throttle);
   LinkError write_arm_setpoints(const ArmArray& angle_rad);
   LinkError read_state(HardwareState& out);
+  // One board: arm controller k (0 .. arm_controller_count - 1) gets its two slots'
+  // angles of angle_rad (`sent`, if given: the two angles as they went on the wire,
+  // float32); a read fills only that board's arms (or the motor telemetry), and
+  // nothing when it fails.
+  LinkError write_arm_setpoints(int controller, const ArmArray& angle_rad, std::array<double, 2>* sent = nullptr);
+  LinkError read_motor_state(HardwareState& out);
+  LinkError read_arm_state(int controller, HardwareState& out);
 
  private:
   LinkError check(std::uint8_t addr, bool write, int result, int expected) const;
