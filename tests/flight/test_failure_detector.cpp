@@ -178,5 +178,67 @@ arm_controllers:
   EXPECT_THROW(hw::parse_hardware_config(base + "failure_detection: {arm_hold_s: -1}\n", "t.yaml"), InputError);
 }
 
+// Telemetry not read this tick (a failed transfer) holds its last values: a stale angle looks like a
+// stalled arm and stale rpm like a dead motor once the command changes, so neither is judged.
+TEST(FailureDetector, StaleTelemetryIsNotJudged) {
+  hw::FailureDetectionConfig c;
+  FailureDetector d(c);
+  d.on_armed(0.0);
+  Feed f;
+  const double dt = 0.004;
+  double t = 0;
+  for (; t < 1.0; t += dt) d.update(t, f.u, f.sp, f.tm);
+  // The set-points move far away, the stale angle stays; the rpm reads 0 (the last read of a board
+  // that was answering garbage): for 0.5 s, far past both hold times, with the telemetry marked stale.
+  f.sp.fill(2.0);
+  f.tm.motor.rpm.fill(0);
+  f.tm.motor.current_A.fill(0);
+  for (; t < 1.5; t += dt) EXPECT_FALSE(d.update(t, f.u, f.sp, f.tm, true, 0xfffu)) << t;  // all 12 slots
+  EXPECT_EQ(d.detected_count(), 0);
+  // Fresh again and still wrong: detected after the hold times, counted from the first fresh tick.
+  const double t_fresh = t;
+  for (; t < 2.0; t += dt) d.update(t, f.u, f.sp, f.tm);
+  ASSERT_EQ(d.detected_count(), hw::kMaxArmSlots);  // every motor out (a motor-out arm is not also reported jammed)
+  for (int k = 0; k < d.detected_count(); ++k) {
+    EXPECT_EQ(d.detected(k).kind, FailureKind::MotorOut);
+    EXPECT_GE(d.detected(k).onset_s, t_fresh - 1e-9);
+  }
+}
+
+TEST(FailureDetector, ADeclaredJamIsLatchedListedAndNotRepeated) {
+  FailureDetector d;
+  d.on_armed(0.0);
+  EXPECT_TRUE(d.declare_jammed(1, -1.25, 3.0, 3.2, FailureSource::I2cLink, 0x12));
+  EXPECT_TRUE(d.declare_jammed(2, 0.5, 3.0, 3.2, FailureSource::I2cLink, 0x12));
+  EXPECT_FALSE(d.declare_jammed(1, 0.0, 3.0, 3.3, FailureSource::I2cLink, 0x12));  // already jammed
+  EXPECT_TRUE(d.failures().jammed(1));
+  EXPECT_TRUE(d.failures().jammed(2));
+  EXPECT_DOUBLE_EQ(d.failures().jam_angle_rad[1], -1.25);
+  EXPECT_EQ(d.failures().count(), 2);
+  ASSERT_EQ(d.detected_count(), 2);
+  const DetectedFailure& f = d.detected(0);
+  EXPECT_EQ(f.kind, FailureKind::ArmJam);
+  EXPECT_EQ(f.arm, 1);
+  EXPECT_EQ(f.source, FailureSource::I2cLink);
+  EXPECT_EQ(f.address, 0x12);
+  EXPECT_DOUBLE_EQ(f.onset_s, 3.0);
+  EXPECT_DOUBLE_EQ(f.detected_at_s, 3.2);
+  EXPECT_STREQ(to_string(f.source), "i2c_link");
+  EXPECT_STREQ(to_string(FailureSource::Telemetry), "telemetry");
+  // The telemetry rules leave a declared arm alone (its angle far from its set-point is no new symptom),
+  // and a motor already out is not declared jammed on top.
+  Feed fd;
+  fd.tm.arm_position_rad[1] = 3.0;
+  for (double t = 3.3; t < 4.0; t += 0.004) EXPECT_FALSE(d.update(t, fd.u, fd.sp, fd.tm));
+  EXPECT_EQ(d.detected_count(), 2);
+  fd.tm.motor.rpm[4] = 0;
+  fd.tm.motor.current_A[4] = 0;
+  for (double t = 4.0; t < 4.5; t += 0.004) d.update(t, fd.u, fd.sp, fd.tm);
+  ASSERT_EQ(d.detected_count(), 3);
+  EXPECT_EQ(d.detected(2).source, FailureSource::Telemetry);
+  EXPECT_FALSE(d.declare_jammed(4, 0.0, 4.5, 4.5, FailureSource::I2cLink, 0x10));
+  EXPECT_FALSE(d.failures().jammed(4));
+}
+
 }  // namespace
 }  // namespace momav

@@ -75,3 +75,46 @@ TEST(MomavLink, ShortAndFailedTransfersAreReportedWithTheirAddress) {
   e.describe(msg, sizeof msg);
   EXPECT_NE(std::string(msg).find("write to 0x09 failed"), std::string::npos);
 }
+
+// One board at a time: a board that fails leaves the others' set-points and readings alone, and a failed
+// read leaves that board's arms as they were.
+TEST(MomavLink, PerBoardTransfersGoOnPastAFailingBoard) {
+  Rig r;
+  r.bus.inject(0x10, BusOp::Write, FaultKind::Error, -1);
+  r.bus.inject(0x10, BusOp::Read, FaultKind::Error, -1);
+  ArmArray a{};
+  for (int i = 0; i < 6; ++i) a[std::size_t(i)] = 0.1 * (i + 1) + 1e-9;  // not a float: the wire rounds it
+  int failed = 0;
+  for (int k = 0; k < 3; ++k) {
+    std::array<double, 2> sent{};
+    const LinkError e = r.link.write_arm_setpoints(k, a, &sent);
+    if (e.failed) {
+      ++failed;
+      EXPECT_EQ(e.address, 0x10);
+      continue;
+    }
+    // hardware-protocol.md: 0x11 slot 1 = arm 0, slot 2 = arm 3; 0x12 slot 1 = arm 1, slot 2 = arm 2.
+    const int addr = r.cfg.arm_controllers[std::size_t(k)].address;
+    const int arm1 = addr == 0x11 ? 0 : 1, arm2 = addr == 0x11 ? 3 : 2;
+    EXPECT_EQ(sent[0], double(float(a[std::size_t(arm1)])));
+    EXPECT_EQ(sent[1], double(float(a[std::size_t(arm2)])));
+    std::uint8_t wire[64];
+    ASSERT_EQ(r.bus.last_write(std::uint8_t(addr), wire), 8);
+    float f1, f2;
+    std::memcpy(&f1, wire, 4);
+    std::memcpy(&f2, wire + 4, 4);
+    EXPECT_EQ(f1, float(a[std::size_t(arm1)]));
+    EXPECT_EQ(f2, float(a[std::size_t(arm2)]));
+  }
+  EXPECT_EQ(failed, 1);
+  put_f32(&r.arm[1].reply[0], 0.75f);  // 0x11 slot 1 = arm 0
+  HardwareState s;
+  s.arm_position_rad[5] = 9.0;  // 0x10 slot 1 = arm 5: the failed read keeps it
+  for (int k = 0; k < 3; ++k) {
+    const LinkError e = r.link.read_arm_state(k, s);
+    EXPECT_EQ(e.failed, r.cfg.arm_controllers[std::size_t(k)].address == 0x10);
+  }
+  EXPECT_DOUBLE_EQ(s.arm_position_rad[0], 0.75);
+  EXPECT_DOUBLE_EQ(s.arm_position_rad[5], 9.0);
+  EXPECT_FALSE(r.link.read_motor_state(s).failed);
+}
