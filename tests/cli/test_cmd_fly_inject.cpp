@@ -153,11 +153,32 @@ TEST(CmdFlyInject, SetpointStepI2cErrorAndSeveralAtOnceEndHonestly) {
   EXPECT_GE(i2c.j["simulation"]["injections"]["failed_i2c_transfers"].get<long>(), 1);
   // Two failed transfers are retried on the next ticks: no fault, the trajectory flown.
   EXPECT_EQ(i2c.j["outcome"], "completed") << i2c.j.dump();
-  // Transfers to an arm board failing for longer than the 0.2 s hold: the i2c_failure fault.
+  // Transfers to an arm board failing for longer than the 0.2 s hold in the air: its firmware holds its two
+  // arms (0x10: arms 5 and 4, hardware-protocol.md) at their last set-points, flown as jammed there.
   const Flown lasting = fly(std::string(kHold) + "--inject i2c-error:0x10:1000@4", "inject_i2c_lasting");
   expect_honest(lasting, "i2c-error lasting");
-  ASSERT_TRUE(lasting.j["faults"].is_array() && !lasting.j["faults"].empty()) << lasting.j.dump();
-  EXPECT_EQ(lasting.j["faults"][0]["fault"], "i2c_failure");
+  const std::string o = lasting.j["outcome"];
+  EXPECT_TRUE(o == "completed" || o == "landed" || o == "failsafe_landed") << o;
+  EXPECT_TRUE(lasting.j["faults"].empty()) << lasting.j.dump();
+  const auto& d = lasting.j["detected_failures"];
+  ASSERT_EQ(d.size(), 2u) << lasting.j.dump();
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(d[k]["kind"], "arm-jam");
+    EXPECT_EQ(d[k]["reason"], "i2c_link");
+    EXPECT_EQ(d[k]["address"], "0x10");
+    EXPECT_EQ(d[k]["arm"], k == 0 ? 5 : 4);
+    EXPECT_NEAR(d[k]["at_s"].get<double>(), 4.0, 0.005);
+    EXPECT_NEAR(d[k]["detected_at_s"].get<double>() - d[k]["at_s"].get<double>(), 0.2, 0.005);
+  }
+  EXPECT_NE(lasting.err.find("FAILURE arm board 0x10 lost in the air"), std::string::npos) << lasting.err;
+  // The motor board cannot be flown without (its own failsafe stops the ESCs after 250 ms): the
+  // i2c_failure fault, and the outcome says crashed.
+  const Flown motor = fly(std::string(kHold) + "--inject i2c-error:0x09:1000@4", "inject_i2c_motor");
+  expect_honest(motor, "i2c-error motor board");
+  ASSERT_TRUE(motor.j["faults"].is_array() && !motor.j["faults"].empty()) << motor.j.dump();
+  EXPECT_EQ(motor.j["faults"][0]["fault"], "i2c_failure");
+  EXPECT_EQ(motor.j["outcome"], "crashed");
+  EXPECT_EQ(motor.status, 4);
 }
 
 TEST(CmdFlyInject, RadioFaultsThroughTheReceiverBytes) {
