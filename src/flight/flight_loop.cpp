@@ -167,7 +167,12 @@ void FlightLoop::arming_step(double now, double dt, bool fresh) {
   if (op_) {
     operator_step(now, dt, fresh);
   } else if ((arm_requested_ || (o_.auto_arm && !ever_armed_)) && arming_.state() == ArmState::Disarmed && !done_) {
-    if (arming_.request_arm(fresh)) arm_now(now);
+    if (any_arm_board_lost()) {  // its arms are jammed wherever it holds them: not again before a restart
+      if (!rearm_refusal_logged_) log_.event(now, "arming refused: an arm board was lost in flight (restart needed)");
+      rearm_refusal_logged_ = true;
+    } else if (arming_.request_arm(fresh)) {
+      arm_now(now);
+    }
   }
 }
 
@@ -175,7 +180,7 @@ void FlightLoop::arming_step(double now, double dt, bool fresh) {
 // operator_arming.hpp (the wrench set-point the drone would get is previewed while disarmed).
 void FlightLoop::operator_step(double now, double dt, bool fresh) {
   ArmingChecks c;
-  c.fault_latched = arming_.fault() != Fault::None;
+  c.fault_latched = arming_.fault() != Fault::None || any_arm_board_lost();  // a lost arm board: restart needed
   c.pose_fresh = fresh;
   c.battery_V = hw_.motor.voltage_V;
   c.min_battery_V = o_.min_battery_V;
@@ -607,6 +612,12 @@ void FlightLoop::shutdown() {
 
 bool FlightLoop::airborne() const {
   return arming_.armed() && pose_sample_.position_m.z() > z_armed_ + o_.safe_disarm_height_m;
+}
+
+bool FlightLoop::any_arm_board_lost() const {
+  for (const BoardLink& b : boards_)
+    if (b.lost) return true;
+  return false;
 }
 
 bool FlightLoop::relaxation_landing() const { return relax_ && relax_->landing(); }

@@ -148,6 +148,8 @@ class FlightLoop {
   bool stale_pose_descent() const { return stale_.active(); }
   // Arm controller k (hardware file order) lost in the air and flown as two jammed arms (latched).
   bool arm_board_lost(int controller) const { return boards_[std::size_t(1 + controller)].lost; }
+  // Any arm board lost: arming again is refused (its arms stay wherever it holds them) until a restart.
+  bool any_arm_board_lost() const;
   // Poses rejected before the estimator (non-finite, outside the volume, not advancing, a jump).
   const PoseRejectionCounts& pose_rejections() const { return gate_.counts(); }
   // After a detected failure: relax the orientation set-point or land
@@ -242,6 +244,7 @@ class FlightLoop {
   std::array<BoardLink, 1 + hw::kMaxArmControllers> boards_{};
   hw::ArmArray wire_arm_sp_{};  // the last arm set-points delivered to the boards
   std::uint32_t wire_arm_sp_known_ = 0;  // bit i: arm i's has been
+  bool rearm_refusal_logged_ = false;
   bool starting_ = false;        // start(): a failure is a fault at once
   StalePoseDescent stale_;
   const char* failsafe_ = nullptr;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/hover_problem.hpp"
+#include "flight/operator/remote_script.hpp"
 #include "flight/setpoint_relaxation.hpp"
 #include "hardware/hardware_config.hpp"
 #include "sim_flight_support.hpp"
@@ -264,6 +265,62 @@ TEST(ArmBoardLoss, WhereNoOrientationCanHoverItLands) {
   EXPECT_FALSE(f.ground_truth().crashed);
   EXPECT_LT(f.ground_truth().max_touchdown_speed_m_s, 0.5);
   EXPECT_LT(f.plant().state().position_m.z(), 0.05);
+}
+
+// A lost board is not read any more: a watchdog flag it had raised in its last reading must not stay up
+// and hide the other boards' rises (three within 2 s latch the watchdog fault, a cutting fault).
+TEST(ArmBoardLoss, ALostBoardsLastWatchdogFlagDoesNotHideTheOthers) {
+  const double t = hover_time_s();
+  HoldFlight fl({"i2c-error:0x12:100000" + at(t)});
+  const int k12 = fl.controller(0x12), k10 = fl.controller(0x10);
+  bool raised[4] = {};
+  fl.f->run([&](double now) {
+    if (!raised[0] && now >= t - 0.05) raised[0] = true, fl.f->plant().arm_controller(k12).raise_watchdog();
+    for (int j = 1; j < 4; ++j)
+      if (!raised[j] && now >= t + 1.0 + 0.3 * j) raised[j] = true, fl.f->plant().arm_controller(k10).raise_watchdog();
+  });
+  EXPECT_TRUE(fl.f->loop().arm_board_lost(k12));
+  EXPECT_EQ(fl.f->loop().fault(), Fault::Watchdog);
+  EXPECT_TRUE(fl.event("watchdog flag raised (arm" + std::to_string(k10) + " )"));
+}
+
+// With a transmitter the operator may arm again after a landing; with a lost arm board (its arms jammed
+// wherever it holds them) that is refused until a restart. Script: arm at 1 s, z stick up at 2 s (about
+// 0.56 m), down at 9 s, switch down at 13 s, up again at 14 s.
+TEST(ArmBoardLoss, NoArmingAgainAfterALostBoard) {
+  RemoteConfig rc;
+  RemoteScript script;
+  const auto row = [](double t, double z, double arm) {
+    RemoteScriptRow r;
+    r.t_s = t;
+    r.ch.fill(0.5);
+    r.ch[0] = z;
+    r.ch[9] = arm;
+    r.ch[11] = 0;
+    return r;
+  };
+  script.rows = {row(0, 0, 0), row(1, 0, 1), row(2, 0.75, 1), row(9, 0, 1), row(13, 0, 0), row(14, 0, 1),
+                 row(16, 0, 1)};
+  TrajectorySetpoints unused{SetpointTrajectory(TrajectoryKind::Hold)};
+  SimFlightOptions o = test::as_momav_fly_sim();
+  o.remote = &rc;
+  o.remote_script = &script;
+  o.max_duration_s = script.end_s();
+  o.injections.push_back(parse_injection("i2c-error:0x11:100000@6", 6));
+  SimFlight f(o, unused);
+  f.run();
+  int armed = 0;
+  bool refused = false;
+  for (int k = 0; k < f.log().events(); ++k) {
+    const std::string e = f.log().event_text(k);
+    armed += e.size() >= 7 && e.compare(e.size() - 7, 7, ": armed") == 0;
+    refused = refused || std::strstr(f.log().event_text(k), "restart needed");
+  }
+  EXPECT_TRUE(f.loop().any_arm_board_lost());
+  EXPECT_EQ(armed, 1);
+  EXPECT_TRUE(refused);
+  EXPECT_FALSE(f.loop().arming().armed());
+  EXPECT_FALSE(f.ground_truth().crashed);
 }
 
 }  // namespace
