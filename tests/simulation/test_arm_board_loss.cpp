@@ -17,6 +17,7 @@
 #include "flight/operator/remote_script.hpp"
 #include "flight/setpoint_relaxation.hpp"
 #include "hardware/hardware_config.hpp"
+#include "heap_counter.hpp"
 #include "sim_flight_support.hpp"
 #include "simulation/fault_injection.hpp"
 
@@ -321,6 +322,21 @@ TEST(ArmBoardLoss, NoArmingAgainAfterALostBoard) {
   EXPECT_TRUE(refused);
   EXPECT_FALSE(f.loop().arming().armed());
   EXPECT_FALSE(f.ground_truth().crashed);
+}
+
+// Losing a board, reconfiguring the allocator and the relaxation's scan happen inside the loop: no heap.
+TEST(ArmBoardLoss, NoHeapAllocationWhenABoardIsLost) {
+  const double t = hover_time_s();
+  HoldFlight fl({"i2c-error:0x11:100000" + at(t)});
+  long before = -1, after = -1;
+  fl.f->run([&](double now) {
+    if (before < 0 && now >= t - 0.1) before = test::heap_allocations();
+    if (after < 0 && now >= t + 1.0) after = test::heap_allocations();
+  });
+  ASSERT_GE(before, 0);
+  ASSERT_GE(after, 0);
+  EXPECT_TRUE(fl.f->loop().arm_board_lost(fl.controller(0x11)));
+  EXPECT_EQ(after - before, 0);
 }
 
 }  // namespace
