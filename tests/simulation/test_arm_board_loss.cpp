@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "core/hover_problem.hpp"
-#include "flight/operator/remote_script.hpp"
 #include "flight/setpoint_relaxation.hpp"
 #include "hardware/hardware_config.hpp"
 #include "heap_counter.hpp"
@@ -82,20 +81,7 @@ bool safe_outcome(const std::string& o) { return o == "completed" || o == "lande
 
 // Ipopt (an independent solver) on the degraded airframe at the relaxation's 128 sphere directions.
 int ipopt_feasible(const ActuatorFailures& failures, const std::string& airframe = test::geometry("momav")) {
-  const Airframe af = load_airframe(airframe);
-  HoverFeasibility feas(af, 1.0 - SetpointRelaxationConfig{}.thrust_reserve);
-  feas.set_failures(failures);
-  const WrenchMap map(feas.degraded().airframe, WrenchMap::Options{true});
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
-  const int n = SetpointRelaxation::kSphere;
-  int ok = 0;
-  for (int k = 0; k < n; ++k) {
-    const double z = 1.0 - (2.0 * k + 1.0) / n, r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    Wrench w;
-    w << r * std::cos(golden * k), r * std::sin(golden * k), z, 0, 0, 0;
-    if (solve_hover_ipopt(map, feas.limits(), w).ok()) ++ok;
-  }
-  return ok;
+  return test::ipopt_feasible_directions(airframe, failures);
 }
 
 TEST(ArmBoardLoss, APersistentFailureInTheAirIsFlownAsItsTwoArmsJammedAtTheLastSetpoints) {
@@ -291,15 +277,7 @@ TEST(ArmBoardLoss, ALostBoardsLastWatchdogFlagDoesNotHideTheOthers) {
 TEST(ArmBoardLoss, NoArmingAgainAfterALostBoard) {
   RemoteConfig rc;
   RemoteScript script;
-  const auto row = [](double t, double z, double arm) {
-    RemoteScriptRow r;
-    r.t_s = t;
-    r.ch.fill(0.5);
-    r.ch[0] = z;
-    r.ch[9] = arm;
-    r.ch[11] = 0;
-    return r;
-  };
+  const auto row = test::stick_row;
   script.rows = {row(0, 0, 0), row(1, 0, 1), row(2, 0.75, 1), row(9, 0, 1), row(13, 0, 0), row(14, 0, 1),
                  row(16, 0, 1)};
   TrajectorySetpoints unused{SetpointTrajectory(TrajectoryKind::Hold)};

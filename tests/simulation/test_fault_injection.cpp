@@ -21,6 +21,7 @@
 #include "simulation/sim_flight.hpp"
 #include "simulation/sim_receiver.hpp"
 #include "simulation/stepped_setpoints.hpp"
+#include "sim_flight_support.hpp"
 #include "test_support.hpp"
 
 namespace momav {
@@ -378,15 +379,7 @@ struct RadioFlight {
   SimFlightOptions opt;
   std::unique_ptr<SimFlight> f;
   explicit RadioFlight(const std::vector<std::string>& inject) {
-    const auto row = [](double t, double z, double arm) {
-      RemoteScriptRow r;
-      r.t_s = t;
-      r.ch.fill(0.5);
-      r.ch[0] = z;
-      r.ch[9] = arm;
-      r.ch[11] = 0;
-      return r;
-    };
+    const auto row = test::stick_row;
     script.rows = {row(0, 0, 0), row(1, 0, 1), row(2, 0.75, 1), row(9, 0, 1), row(12, 0, 0), row(13, 0, 0)};
     opt.airframe = test::geometry("momav");
     opt.hardware = test::repo_dir() + "/configs/hardware/momav.yaml";

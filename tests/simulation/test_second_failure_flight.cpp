@@ -56,22 +56,9 @@ Result fly(const std::string& airframe, int arm1, double t1, int arm2, double t2
 
 // Feasible directions of the relaxation's sphere by Ipopt (an independent solver) on the degraded map.
 int ipopt_feasible(const std::string& airframe, std::initializer_list<int> out) {
-  const Airframe af = load_airframe(airframe);
-  HoverFeasibility feas(af, 1.0 - SetpointRelaxationConfig{}.thrust_reserve);
   ActuatorFailures f;
   for (int a : out) f.fail_motor(a);
-  feas.set_failures(f);
-  const WrenchMap map(feas.degraded().airframe, WrenchMap::Options{true});
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
-  const int n = SetpointRelaxation::kSphere;
-  int ok = 0;
-  for (int k = 0; k < n; ++k) {
-    const double z = 1.0 - (2.0 * k + 1.0) / n, r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    Wrench t;
-    t << r * std::cos(golden * k), r * std::sin(golden * k), z, 0, 0, 0;
-    if (solve_hover_ipopt(map, feas.limits(), t).ok()) ++ok;
-  }
-  return ok;
+  return test::ipopt_feasible_directions(airframe, f);
 }
 
 TEST(SecondFailureFlight, TwoMotorsOutTenSecondsApartAreFlownToTheEndIntact) {
