@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 #include "flight/vehicle_stack.hpp"
+#include "simulation/safety_bench.hpp"
 #include "simulation/sim_flight.hpp"
 #include "test_support.hpp"
 
@@ -203,6 +205,36 @@ TEST(StalePoseFailsafe, FramesWhoseTimeDoesNotAdvanceAreStaleToo) {
   EXPECT_GE(touchdowns, 1);
   EXPECT_LT(plant.state().position_m.z(), 0.05);
   expect_throttles_in_range(log);
+}
+
+}  // namespace
+}  // namespace momav
+
+namespace momav {
+namespace {
+
+// A pose lost while the drone rotates (the paper's orientation sweep and roll revolutions, flown as
+// momav fly --sim flies them: from the ground, fitted motors, OptiTrack-like motion capture; at the
+// loss the drone turns at 0.7-0.9 rad/s): the rotation is braked and the attitude dead-reckoned, so
+// the thrust stays up; the flight ends failsafe_landed on a soft touchdown by the plant's truth.
+// Before the braking (main c24a4ee) both crashed (5.96 and 3.50 m/s).
+TEST(StalePoseFailsafe, APoseLostDuringARotationIsBrakedAndLandsSoftly) {
+  for (const auto& [trajectory, seed, fault] :
+       {std::tuple<const char*, unsigned, const char*>{"orientation-sweep", 149u, "pose-loss:1.035@56.511"},
+        std::tuple<const char*, unsigned, const char*>{"roll-revolutions", 83u, "pose-loss:1.132@72.2"}}) {
+    simulation::SafetySettings s;
+    simulation::SafetyFlightPlan p;
+    p.trajectory = trajectory;
+    p.seed = seed;
+    p.faults.push_back(simulation::parse_injection(fault, 6, "--inject"));
+    const simulation::SafetyFlightResult r = simulation::fly_safety(p, s);
+    EXPECT_EQ(r.outcome, "failsafe_landed") << trajectory;
+    EXPECT_FALSE(r.truth_crashed) << trajectory;
+    EXPECT_FALSE(r.truth_lost_control) << trajectory;
+    EXPECT_LT(r.impact_speed_m_s, 0.5) << trajectory;
+    EXPECT_FALSE(r.throttle_out_of_range) << trajectory;
+    EXPECT_FALSE(r.last_throttle_nonzero) << trajectory;
+  }
 }
 
 }  // namespace
