@@ -36,7 +36,9 @@
 // Failsafes that land (latched, logged, failsafe() names them):
 //   stale pose in the air (no pose update for stale_pose_s while airborne): the
 //   open-loop descent of flight/stale_pose_descent.hpp, then disarm; a pose
-//   back during it lands under control (the relaxation's landing).
+//   back during it lands under control (the relaxation's landing). Before
+//   that, a pose late by stale_pose.coast_after_s is flown open-loop on the
+//   same prediction (hold), the PID again when a pose is back in time.
 #include <array>
 #include <chrono>
 #include <cstdint>

@@ -1,34 +1,58 @@
 #pragma once
-// The stale-pose failsafe's reaction in the air: no pose for the stale time-out
-// while airborne. Without a pose the pose controller has nothing to close the
-// loop on (this drone has no other sensor of its attitude or position), and
-// cutting the motors drops it from wherever it is. So the drone descends
-// OPEN-LOOP from the last good estimate:
-//  * the wrench that held it is the trim: the pose controller's world force and
-//    torque, low-passed with trim_time_constant_s (0.5 s) during the closed-loop
-//    flight before the loss (it holds the integrals' correction of the thrust
-//    model's error, which an open-loop m g would not);
-//  * the attitude is held: the allocator is given the last estimated
-//    orientation and the trim torque;
-//  * the velocity is dead-reckoned from the last estimate: the force is the
-//    trim plus m a, a the acceleration that brings the predicted velocity to
-//    (0, 0, -descent_rate_m_s) within max_acceleration_m_s2 (the horizontal
-//    motion braked, then a steady descent on the trim);
-//  * from the predicted touchdown (the predicted height back at the arming
-//    height) the force is the trim less m ground_press_m_s2: a drone on its
-//    legs stays pressed on the ground instead of floating up on the legs'
-//    rebound with a weight-balancing thrust, and one still in the air (a
-//    descent slower than predicted) goes on down gently;
+// The stale-pose failsafe's reaction in the air. Without a pose the pose
+// controller has nothing to close the loop on (this drone has no other sensor
+// of its attitude or position, no IMU), and cutting the motors drops it from
+// wherever it is. So the flight goes OPEN-LOOP on a prediction from the last
+// good estimate:
+//  * hold: from the first tick the pose is late (none for coast_after_s,
+//    0.02 s) the estimate is carried forward to now at its velocities
+//    (p += v age, q = exp(w age) q, w the world angular velocity) and flown
+//    open-loop on the trim at constant velocities (torque trim + w x (J_w w));
+//    a pose back before the stale time-out returns to the PID (nothing latched).
+//  * descent (the failsafe, at the stale time-out, latched): from the
+//    prediction, the rotation is braked: commanded angular acceleration
+//    alpha = -angular_deceleration_rad_s2 along w until the whole change -w is
+//    commanded (time |w| / alpha, angle |w|^2 / (2 alpha)), with the torque
+//    M = J_w alpha + w x (J_w w), J_w = R J R^T (J the body-frame diagonal
+//    inertia_kg_m2, N m, world frame; the gyroscopic term keeps the rotation
+//    about a fixed world axis). The actuators deliver a torque change with a
+//    first-order lag torque_lag_s (tau): the prediction integrates the lagged
+//    acceleration (braking angle |w|^2 / (2 alpha) + |w| tau), and the last
+//    closed-loop command's torque beyond the trim, still being delivered,
+//    decays with tau from gain J_w^-1 (M_last - M_trim). The orientation is
+//    integrated every tick (midpoint rotation, exact for a linear w(t) about a
+//    fixed axis) and the allocator is given the PREDICTED orientation, so the
+//    world-frame force stays pointed up as the body turns. Then the braked
+//    attitude is held: no open-loop turn to level (docs/flight.md: the thrust
+//    model's error grows with the turn away from the attitude the trim was
+//    learned at).
+//  * trim: the wrench that holds the drone without acceleration, from the
+//    closed-loop ticks before: the PID's world force and torque low-passed
+//    with trim_time_constant_s (tau_t, 0.5 s), less the part that accelerated
+//    the drone: F_trim = F_lp - m (v - v_lp) / (tau_t gain), M_trim = M_lp -
+//    (h - h_lp) / (tau_t gain), h = J_w w the angular momentum ((x - x_lp) / tau_t
+//    is the low-passed derivative). It carries the integrals' correction of the
+//    thrust model, which an open-loop m g would not.
+//  * changes from the trim (braking torque, m a) are divided by
+//    thrust_increment_gain: the true thrust change per change the allocator's
+//    linear model (mu u) expects near hover (the fitted T-Motor: about 1.8).
+//  * velocity: dead-reckoned from the last estimate: the force is the trim plus
+//    m a / gain, a the acceleration (<= max_acceleration_m_s2) that brings the
+//    predicted velocity to (0, 0, -descent_rate_m_s); from the predicted
+//    touchdown (the predicted height back at the arming height) the trim less
+//    m ground_press_m_s2 / gain (a drone on its legs stays pressed down
+//    instead of floating up on the legs' rebound; one still in the air goes on
+//    down gently);
 //  * the motors stop (disarm) ground_hold_s after the predicted touchdown, and
 //    at the latest max_descent_s after the loss.
-// Open-loop errors: the trim holds the drone's weight exactly, so only the
-// braking's velocity change can be off (thrust model error: a motor whose
-// thrust grows faster than linearly with the throttle makes the descent
-// faster, e.g. the fitted T-Motor at about 1.8 x the commanded change); the
-// slow default rate keeps even that below the outcome's 0.5 m/s.
+// Remaining open-loop errors: the angular velocity estimate at the loss (the
+// polynomial fit over 0.1 s; ~0.1 rad/s), the trim's noise (~0.005 N m gives
+// ~0.25 rad/s^2), and the thrust model's error where the attitude has moved
+// away from where the trim was learned (several N at large tilts).
 // A pose that comes back fresh during the descent does not resume the flight
 // (the failsafe is latched, as PX4's): the flight loop lands under control
 // from where the drone is (flight/setpoint_relaxation.hpp's landing).
+// Without an inertia the rotation is not braked and the attitude is held.
 // Numbers: the airframe file's `flight: stale_pose:` section. No allocation.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
