@@ -20,6 +20,7 @@
 #include "hardware/radio_byte_log.hpp"
 #include "flight/operator/remote_script.hpp"
 #include "flight/setpoint_relaxation.hpp"
+#include "simulation/motor_thrust_curve.hpp"
 #include "simulation/sim_flight.hpp"
 #include "flight/telemetry/telemetry_sender.hpp"
 #include "io/atomic_file.hpp"
@@ -39,7 +40,7 @@ struct Args {
   std::string bus, hardware = "configs/hardware/momav.yaml", airframe = "momav";
   std::string trajectory = "orientation-sweep", setpoints, allocator = "sqp", log = "results/flight-log.csv";
   double rate = 250, duration = 0, min_battery = 21.0, stale_pose_ms = 100, rest = 2.0;
-  std::string motor;
+  std::string motor, flight_motor;
   double pose_latency_ms = 0, pose_noise_mm = 0, pose_noise_deg = 0;
   // Simulated motion capture: plant/mocap_model.hpp, flags override --mocap FILE.
   std::string mocap, estimator = "polyfit";
@@ -333,15 +334,20 @@ void run_sim(const Args& a) {
   o.fast = a.fast;
   o.max_duration_s = a.duration;
   // The simulated drone as the real one is by default: its motors as the
-  // thrust stand measured them (the airframe file's motor.model) while the
-  // allocator keeps its linear constants, and OptiTrack-like motion capture.
-  // `--motor linear` / `--mocap ideal`: the idealised simulation.
+  // thrust stand measured them (the airframe file's motor.model), the flight
+  // sending each motor's thrust through the same curve, and OptiTrack-like
+  // motion capture. `--motor linear` / `--mocap ideal`: the idealised simulation
+  // (linear motors in both); `--flight-motor linear`: the allocator's throttles
+  // sent as they are to the fitted motors (the model mismatch of before).
   o.airframe_file = std::make_shared<const AirframeFile>(
       read_airframe_file(io::resolve_data_file(a.airframe, "geometries", ".yaml")));
   const Airframe& af = o.airframe_file->airframe;
   o.plant.motor_file = a.motor == "linear" ? "" : !a.motor.empty() ? a.motor : af.motor.model;
   const std::string mocap_file = a.mocap == "ideal" ? "" : !a.mocap.empty() ? a.mocap : "optitrack";
+  o.flight_motor = a.flight_motor.empty() ? "plant" : a.flight_motor;
+  const std::string flight_motor = o.flight_motor == "plant" ? o.plant.motor_file : o.flight_motor;
   const nlohmann::json simulation = {{"motor_model", o.plant.motor_file.empty() ? "linear" : o.plant.motor_file},
+                                     {"flight_motor_model", flight_motor.empty() ? "linear" : flight_motor},
                                      {"mocap", mocap_file.empty() ? "ideal" : mocap_file}};
   o.use_mocap = true;
   o.mocap = mocap_options_from_cli(mocap_file, {
@@ -418,6 +424,9 @@ void run_hardware(const Args& a) {
   o.airframe_path = io::resolve_data_file(a.airframe, "geometries", ".yaml");
   o.hardware_path = io::resolve_data_file(a.hardware, "configs/hardware", ".yaml");
   o.stack.allocator = parse_allocator_kind(a.allocator, "--allocator");
+  // The motors' thrust curve: the airframe file's motor.model unless --flight-motor says otherwise.
+  o.stack.thrust_curve = load_thrust_curve_map(
+      a.flight_motor.empty() ? read_airframe_file(o.airframe_path).airframe.motor.model : a.flight_motor);
   o.stack.loop.rate_hz = a.rate;
   o.stack.loop.min_battery_V = a.min_battery;
   o.stack.loop.stale_pose_s = a.stale_pose_ms * 1e-3;
@@ -500,9 +509,13 @@ void setup(CLI::App& parent) {
   c->add_option("--rest", a->rest, "hold at the start and end of a paper trajectory, s")->capture_default_str();
   c->add_option("--allocator", a->allocator, "sqp | pinv")->capture_default_str();
   c->add_option("--motor", a->motor,
-                "simulation: fitted motor model (configs/motors/NAME.yaml) for the simulated motors (the allocator "
-                "keeps the airframe's linear constants); default the airframe file's motor.model, else linear; "
-                "'linear': the linear constants");
+                "simulation: fitted motor model (configs/motors/NAME.yaml) for the simulated motors; default the "
+                "airframe file's motor.model, else linear; "
+                "'linear': the linear constants (the flight's too, unless --flight-motor)");
+  c->add_option("--flight-motor", a->flight_motor,
+                "the flight's motor model (configs/motors/NAME.yaml or a path): each motor's thrust is sent as its "
+                "throttle on that curve at the measured battery voltage; default the airframe file's motor.model "
+                "(--sim: the simulated motors' model); 'linear': the allocator's throttles as they are");
   a->given["--pose-latency-ms"] =
       c->add_option("--pose-latency-ms", a->pose_latency_ms, "simulation: motion-capture latency, ms (any value)");
   a->given["--pose-noise-mm"] =

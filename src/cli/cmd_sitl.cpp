@@ -4,6 +4,7 @@
 // pose from the world's NatNet stream and, with --remote-script, its
 // transmitter on the world's pseudo-terminal; waits for both and prints one
 // summary (docs/sitl.md).
+#include <algorithm>
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <signal.h>
@@ -148,6 +149,9 @@ void run(const Args& a) {
                                 std::to_string(port), "--airframe", a.airframe, "--log", a.log, "--json"};
   if (!pty.empty()) f.insert(f.end(), {"--remote", pty});
   if (duration > 0) f.insert(f.end(), {"--duration", fmt::format("{}", duration)});
+  // The flight knows the motors the world flies (--motor), unless told otherwise (--flight-motor).
+  if (!a.motor.empty() && std::find(a.fly.begin(), a.fly.end(), "--flight-motor") == a.fly.end())
+    f.insert(f.end(), {"--flight-motor", a.motor});
   f.insert(f.end(), a.fly.begin(), a.fly.end());
   const pid_t fly = spawn(f, {"LD_PRELOAD=" + preload, "MOMAV_I2C_WORLD=" + sock}, (dir / "fly.json").string(), a.nice);
   // The flight's nice value once its child has set it (or given up).
@@ -212,7 +216,8 @@ void setup(CLI::App& parent) {
   c->add_option("--firmware", a->firmware, "world: folder of the board objects");
   c->add_option("--mocap", a->mocap, "world: motion-capture file or 'ideal'");
   c->add_option("--arm-motor", a->arm_motor, "world: DC gear motor file of the arm servos");
-  c->add_option("--motor", a->motor, "world: fitted motor file or 'linear' (default: the airframe's motor.model)");
+  c->add_option("--motor", a->motor, "world: fitted motor file or 'linear' (default: the airframe's motor.model); the flight's "
+                "--flight-motor too unless given");
   c->add_option("--absent", a->absent, "world: leave this board off the bus (repeatable)");
   c->add_option("--stall", a->stalls, "world: stall a board's loop, ADDR@T_S:MS (repeatable)");
   c->add_option("--nice", a->nice,

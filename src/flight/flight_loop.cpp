@@ -284,8 +284,11 @@ void FlightLoop::allocate(const Eigen::Quaterniond& q, const Eigen::Vector3d& F,
     latch(Fault::AllocatorFault, now, d);
     return;
   }
+  // With the thrust curve: the allocator's throttle is the thrust / thrust_scale_N_, sent as the
+  // curve's throttle at the battery voltage last measured.
+  const double v = curve_ ? curve_->supply_V(hw_.motor.voltage_V) : 0.0;
   for (int i = 0; i < af_.arm_count(); ++i) {
-    throttle_[i] = out.throttle[i];
+    throttle_[i] = curve_ ? curve_->throttle(out.throttle[i] * thrust_scale_N_, v) : out.throttle[i];
     arm_sp_[i] = out.arm_angle_rad[i];
   }
 }

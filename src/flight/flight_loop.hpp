@@ -29,6 +29,7 @@
 
 #include "core/airframe.hpp"
 #include "flight/allocation/allocator.hpp"
+#include "flight/allocation/thrust_curve_map.hpp"
 #include "flight/arming_state.hpp"
 #include "flight/failure_detector.hpp"
 #include "flight/flight_log.hpp"
@@ -134,6 +135,13 @@ class FlightLoop {
   // After a detected failure: relax the orientation set-point or land
   // (flight/setpoint_relaxation.hpp); nullptr = none. Before start().
   void set_setpoint_relaxation(SetpointRelaxation* r) { relax_ = r; }
+  // The motors' thrust curve (flight/allocation/thrust_curve_map.hpp): the allocator's throttles are
+  // thrusts in units of thrust_scale_N, sent as the curve's throttles at the measured battery voltage;
+  // nullptr: sent as they are. Must outlive the loop. Before start().
+  void set_thrust_curve(const ThrustCurveMap* curve, double thrust_scale_N) {
+    curve_ = curve;
+    thrust_scale_N_ = thrust_scale_N;
+  }
 
   double fault_linger_s = 0.3;  // keep sending throttle 0 this long after a fault, then end
 
@@ -214,6 +222,8 @@ class FlightLoop {
   bool starting_ = false;        // start(): a failure is a fault at once
   StalePoseDescent stale_;
   const char* failsafe_ = nullptr;
+  const ThrustCurveMap* curve_ = nullptr;
+  double thrust_scale_N_ = 0;
   Eigen::Vector3d force_cmd_ = Eigen::Vector3d::Zero(), torque_cmd_ = Eigen::Vector3d::Zero();  // to the allocator
 };
 

@@ -32,7 +32,17 @@ VehicleStack::VehicleStack(const FlyableAirframe& af, const hw::HardwareConfig& 
     throw InputError("", "remote", "a transmitter needs both its remote file and its radio");
   const Airframe& a = af_.airframe;
   log.set_arm_count(a.arm_count());
-  alloc_ = make_allocator(o.allocator, a, allocator_settings(af_.file));
+  alloc_af_ = a;
+  curve_ = o.thrust_curve;
+  double thrust_scale_N = 0;
+  if (curve_) {
+    if (!a.motor.has_thrust() || !(a.motor.thrust_constant_N > 0))
+      throw InputError(af_.path, "motor.thrust_constant_N", "needed with a motor model (drag torque per newton)");
+    thrust_scale_N = curve_->max_thrust_N(curve_->fallback_V());
+    alloc_af_.motor.torque_constant_Nm = a.motor.torque_constant_Nm * thrust_scale_N / a.motor.thrust_constant_N;
+    alloc_af_.motor.thrust_constant_N = thrust_scale_N;
+  }
+  alloc_ = make_allocator(o.allocator, alloc_af_, allocator_settings(af_.file));
   pid_ = std::make_unique<PoseController>(pose_controller_gains(af_.file), *a.mass_kg, a.gravity_m_s2);
   if (a.inertia_kg_m2) pid_->set_inertia(*a.inertia_kg_m2);
   FlightLoopOptions lo = o.loop;
@@ -40,6 +50,7 @@ VehicleStack::VehicleStack(const FlyableAirframe& af, const hw::HardwareConfig& 
   lo.shaper = setpoint_shaper_config(af_.file);
   lo.stale_pose = stale_pose_config(af_.file);
   loop_ = std::make_unique<FlightLoop>(a, *alloc_, *pid_, link, pose, setpoints, log, lo);
+  if (curve_) loop_->set_thrust_curve(curve_.get(), thrust_scale_N);
   if (o.radio) {
     op_ = std::make_unique<OperatorLogic>(*o.remote, *o.radio);
     loop_->set_operator(op_.get());

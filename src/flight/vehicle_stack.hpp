@@ -15,6 +15,7 @@
 #include "core/airframe.hpp"
 #include "core/airframe_file.hpp"
 #include "flight/allocation/allocator.hpp"
+#include "flight/allocation/thrust_curve_map.hpp"
 #include "flight/flight_log.hpp"
 #include "flight/flight_loop.hpp"
 #include "flight/operator/operator_logic.hpp"
@@ -32,6 +33,12 @@ struct VehicleStackOptions {
   // outlive the stack. Then arming is by switch and set-points come from the sticks.
   const RemoteConfig* remote = nullptr;
   RadioSource* radio = nullptr;
+  // The motors' thrust curve (flight/allocation/thrust_curve_map.hpp; the airframe file's motor.model):
+  // the allocator then solves in thrust, its full scale the curve's thrust at throttle 1 at the map's
+  // fallback voltage (torque constant scaled with it: drag torque in proportion to thrust), and each
+  // motor's thrust is sent as the curve's throttle at the measured battery voltage. null: the
+  // allocator's throttles are sent as they are (the airframe's linear constants).
+  std::shared_ptr<const ThrustCurveMap> thrust_curve;
 };
 
 // The airframe file as the flight stack needs it: the path, the model (with
@@ -68,9 +75,14 @@ class VehicleStack {
   OperatorLogic* operator_logic() { return op_.get(); }
   const OperatorLogic* operator_logic() const { return op_.get(); }
   const SetpointRelaxation& setpoint_relaxation() const { return *relax_; }
+  // The airframe the allocator solves on (the file's, or with the thrust curve's constants).
+  const core::Airframe& allocation_airframe() const { return alloc_af_; }
+  const ThrustCurveMap* thrust_curve() const { return curve_.get(); }
 
  private:
   FlyableAirframe af_;
+  core::Airframe alloc_af_;
+  std::shared_ptr<const ThrustCurveMap> curve_;
   std::unique_ptr<Allocator> alloc_;
   std::unique_ptr<PoseController> pid_;
   std::unique_ptr<FlightLoop> loop_;

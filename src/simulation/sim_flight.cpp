@@ -14,6 +14,7 @@
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
 #include "io/interrupt.hpp"
+#include "simulation/motor_thrust_curve.hpp"
 
 namespace momav::simulation {
 using namespace momav::core;
@@ -161,6 +162,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   vo.loop.gate_integrals_by_height = o.start_on_ground;
   vo.remote = radio ? o.remote : nullptr;
   vo.radio = radio;
+  vo.thrust_curve = load_thrust_curve_map(o.flight_motor == "plant" ? po.motor_file : o.flight_motor);
   stack_ = std::make_unique<VehicleStack>(airframe_, hw_, *link_, pose, *flown, log_, vo);
   // Without a given duration the limit counts from arming (run()), so a late arming (no pose yet) can
   // nearly double the flight.

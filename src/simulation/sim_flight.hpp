@@ -65,6 +65,10 @@ struct SimFlightOptions {
   flight::AllocatorKind allocator = flight::AllocatorKind::Sqp;
   flight::FlightLoopOptions loop;
   plant::PlantOptions plant;
+  // The flight's motor model, for its thrust-to-throttle map (flight/allocation/thrust_curve_map.hpp):
+  // "plant" (default) the simulated motors' file (plant.motor_file; none when they are linear),
+  // "linear" none (the allocator's throttles sent as they are), else a motor file (configs/motors/NAME).
+  std::string flight_motor = "plant";
   SimPoseOptions pose;
   // Realistic motion capture (plant/mocap_model.hpp) through the NatNet
   // pipeline instead of `pose`. An occlusion with a negative start
