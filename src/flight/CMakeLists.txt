@@ -7,3 +7,5 @@ target_link_libraries(momav_flight PUBLIC momav_hardware momav_core momav_io Eig
 set_property(GLOBAL APPEND PROPERTY MOMAV_LAYERS momav_flight)
 # The allocator's tests check it against the analysis optimum (validate).
 set_property(GLOBAL APPEND PROPERTY MOMAV_TEST_LIBS_flight momav_analysis)
+# The thrust-curve map is checked against the motor files' own curves (sizing::MotorModel).
+set_property(GLOBAL APPEND PROPERTY MOMAV_TEST_LIBS_flight momav_sizing)
