@@ -82,6 +82,7 @@ void FirmwarePlant::update_telemetry() {
   double total = 0;
   for (const auto& mo : motors_) total += mo.current_A();
   battery_V_ = opts_.battery_open_circuit_V - opts_.battery_resistance_ohm * total;
+  for (auto& mo : motors_) mo.set_supply_V(battery_V_);  // the next step's thrust at the terminal voltage
   for (int i = 0; i < hw::kMomavArms; ++i) {
     EscMeasurement e;
     e.voltage_V = battery_V_;

@@ -98,7 +98,9 @@ void MomavPlant::advance(double dt) {
   // Telemetry as the ESCs report it.
   double total = 0;
   for (int i = 0; i < n_; ++i) total += motors_[i].current_A();
-  motor_ctl_.voltage_V = float(opts_.battery_open_circuit_V - opts_.battery_resistance_ohm * total);
+  const double volts = opts_.battery_open_circuit_V - opts_.battery_resistance_ohm * total;
+  motor_ctl_.voltage_V = float(volts);
+  for (int i = 0; i < n_; ++i) motors_[i].set_supply_V(volts);  // the next period's thrust at the terminal voltage
   for (int i = 0; i < n_; ++i) {
     motor_ctl_.current_A[slot_of_motor_[i]] = float(motors_[i].current_A());
     motor_ctl_.rpm[slot_of_motor_[i]] = float(motors_[i].rpm());

@@ -16,8 +16,13 @@ void SimulatedMotor::step(double u, double dt) {
   }
 }
 
+void SimulatedMotor::set_supply_V(double v) {
+  if (!p_.fitted || !(v > 0) || !std::isfinite(v)) return;
+  supply_scale_ = std::pow(v / p_.fitted->voltage_V(), p_.fitted->voltage_dependence().thrust_exponent);
+}
+
 double SimulatedMotor::thrust_N() const {
-  if (p_.fitted) return u_eff_ > 0 ? std::max(0.0, p_.fitted->thrust_extrapolated(u_eff_)) : 0.0;
+  if (p_.fitted) return u_eff_ > 0 ? std::max(0.0, p_.fitted->thrust_extrapolated(u_eff_ * supply_scale_)) : 0.0;
   return p_.thrust_constant_N * u_eff_;
 }
 

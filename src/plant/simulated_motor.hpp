@@ -8,7 +8,10 @@
 // With a fitted motor model from the sizing work (sizing/motor_model.hpp,
 // configs/motors/*.yaml) thrust T(u) and current I(T) come from its curves
 // (extrapolated along the end tangent outside the stand's range), the drag
-// torque stays proportional to thrust (tau / mu per newton).
+// torque stays proportional to thrust (tau / mu per newton), and the thrust
+// follows the supply voltage the motor sees (set_supply_V, the battery's
+// terminal voltage): T(u, V) = T_model(u (V / V_model)^a), V_model the voltage
+// the model was taken at, a its thrust exponent (sizing/motor_model.hpp).
 namespace momav::sizing {
 class MotorModel;
 }
@@ -29,6 +32,8 @@ class SimulatedMotor {
   explicit SimulatedMotor(MotorParams p = {}) : p_(p) {}
   void step(double throttle, double dt_s);
   void reset(double throttle = 0) { u_eff_ = throttle; }
+  // The voltage at the motor's ESC (fitted model only; until set: the model's own voltage).
+  void set_supply_V(double volts);
   // Fault injection: the motor stops (the propeller spins down with the
   // lag as if commanded 0, whatever the throttle); `momav fly --inject motor-out`.
   void fail() { failed_ = true; }
@@ -43,6 +48,7 @@ class SimulatedMotor {
  private:
   MotorParams p_;
   double u_eff_ = 0;
+  double supply_scale_ = 1;  // (V / V_model)^a
   bool failed_ = false;
 };
 
