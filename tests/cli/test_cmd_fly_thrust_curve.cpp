@@ -16,29 +16,10 @@
 #include <thread>
 #include <vector>
 
+#include "remote_script_support.hpp"
 #include "test_support.hpp"
 
 namespace {
-
-// Rows of (t, z stick, arm switch, trajectory select, run switch): arm at 1 s, z stick up at 3 s,
-// the orientation sweep from 6 s, stick down at 56 s, disarm at 62 s.
-std::string sweep_script() {
-  struct Row {
-    double t, z, arm, select, run;
-  };
-  const std::vector<Row> rows = {{0, 0, 0, 0.5, 0}, {1, 0, 1, 0.5, 0},  {3, 1.0, 1, 0.5, 0}, {6, 1.0, 1, 0.5, 1},
-                                 {56, 0.0, 1, 0.5, 0}, {62, 0.0, 0, 0.5, 0}, {63, 0.0, 0, 0.5, 0}};
-  std::string s = "t_s";
-  for (int k = 0; k < 16; ++k) s += ",ch" + std::to_string(k);
-  s += ",link\n";
-  for (const Row& r : rows) {
-    s += std::to_string(r.t);
-    for (int k = 0; k < 16; ++k)
-      s += "," + std::to_string(k == 0 ? r.z : k == 9 ? r.arm : k == 10 ? r.select : k == 11 ? r.run : 0.5);
-    s += ",1\n";
-  }
-  return s;
-}
 
 struct Errors {
   double ori_mean_deg = -1, pos_mean_mm = -1;
@@ -87,7 +68,7 @@ double mean_ori(const std::vector<Errors>& e) {
 TEST(CmdFlyThrustCurve, FittedMotorsThroughTheCurveFlyTheSweepAsWellAsLinearMotorsAndBetterThanWithout) {
   const std::string dir = momav::test::temp_dir("fly_thrust_curve");
   const std::string s = dir + "/sweep.csv";
-  std::ofstream(s) << sweep_script();
+  std::ofstream(s) << momav::test::orientation_sweep_script_csv();
   const std::vector<Errors> curve = seeds(dir, s, "", "curve");             // fitted motors, the map (default)
   const std::vector<Errors> linear = seeds(dir, s, "--motor linear", "lin");  // linear in both
   const std::vector<Errors> before = seeds(dir, s, "--flight-motor linear", "raw");

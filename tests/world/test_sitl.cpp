@@ -13,28 +13,15 @@
 #include <vector>
 
 #include "firmware_host/firmware_test_support.hpp"
+#include "remote_script_support.hpp"
 #include "test_support.hpp"
 
 using momav::test::run_momav;
 
 namespace {
 
-// A transmitter script: rows of (t, z stick, arm switch, trajectory select, run switch).
-struct Row {
-  double t, z, arm, select, run;
-};
-std::string script(const std::vector<Row>& rows) {
-  std::string s = "t_s";
-  for (int k = 0; k < 16; ++k) s += ",ch" + std::to_string(k);
-  s += ",link\n";
-  for (const Row& r : rows) {
-    s += std::to_string(r.t);
-    for (int k = 0; k < 16; ++k)
-      s += "," + std::to_string(k == 0 ? r.z : k == 9 ? r.arm : k == 10 ? r.select : k == 11 ? r.run : 0.5);
-    s += ",1\n";
-  }
-  return s;
-}
+using momav::test::RemoteRow;
+std::string script(const std::vector<RemoteRow>& rows) { return momav::test::remote_script_csv(rows); }
 std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string p = dir + "/" + name;
   std::ofstream(p) << text;
@@ -79,12 +66,10 @@ Csv read_csv(const std::string& path) {
 
 // Arm at 1 s, z stick up at 3 s, the orientation sweep from 6 s, stick down at
 // 56 s, disarm at 62 s (the script docs/flight.md measures with --sim).
-TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultPositionWithin1p5xOrientation3xOfSim) {
+TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultPositionAndOrientationWithin1p5xOfSim) {
   MOMAV_REQUIRE_FIRMWARE();
   const std::string dir = momav::test::temp_dir("sitl_sweep");
-  const std::string s = write_file(dir, "sweep.csv",
-                                   script({{0, 0, 0, 0.5, 0}, {1, 0, 1, 0.5, 0}, {3, 1.0, 1, 0.5, 0}, {6, 1.0, 1, 0.5, 1},
-                                           {56, 0.0, 1, 0.5, 0}, {62, 0.0, 0, 0.5, 0}, {63, 0.0, 0, 0.5, 0}}));
+  const std::string s = write_file(dir, "sweep.csv", momav::test::orientation_sweep_script_csv());
   const auto r = run_momav("sitl --remote-script " + s + " --log " + dir + "/f.csv --world-log " + dir +
                            "/w.csv --json");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
@@ -99,7 +84,7 @@ TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultPositionWithin1p5xOrientation
   EXPECT_GT(j["world"]["max_z_m"].get<double>(), 0.6);
   // The same script and motion-capture model in one process (momav fly --sim).
   // One seed is one draw of the noise, and the in-process errors vary with it
-  // (orientation mean 0.15..0.35 deg over seeds 1..12, docs/sitl.md): the
+  // (orientation mean 0.10..0.13 deg over seeds 1..12, docs/sitl.md): the
   // reference is the largest over seeds 1..12, as the SITL run is one draw too.
   double pos_sim = 0, ori_sim = 0;
   for (int seed = 1; seed <= 12; ++seed) {
@@ -128,15 +113,10 @@ TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultPositionWithin1p5xOrientation
                  << " ms (a tick interval > 50 ms): errors not compared (sitl " << ori << " deg, --sim " << ori_sim
                  << " deg; docs/sitl.md)";
   EXPECT_LE(pos, 1.5 * pos_sim);
-  // The orientation error does not hold to 1.5x (docs/sitl.md "What it found"):
-  // the allocator's linear motors differ from the fitted ones the world flies
-  // (no thrust below u = 0.098 where the allocator counts 0.65 N at idle), and
-  // where the sweep idles motors the attitude drifts by several degrees on
-  // some runs; SITL, whose firmware arm lags ~4 ms more at 2-8 Hz, falls into
-  // that more often: unstalled runs measured
-  // 0.6-2.0x of this reference (n = 5). The bound held here is 3x; with linear
-  // motors in both (the allocator's own model) SITL gave 1.08x of the largest seed.
-  EXPECT_LE(ori, 3.0 * ori_sim);
+  // Both flights send each motor's thrust through the fitted curve the motors follow
+  // (flight/allocation/thrust_curve_map.hpp), so the allocator's model is exact in thrust in both:
+  // unstalled SITL runs measured 0.84-0.95x of this reference (docs/sitl.md).
+  EXPECT_LE(ori, 1.5 * ori_sim);
 }
 
 TEST(Sitl, AbsentBoardRefusesToArmNamingItsAddress) {
