@@ -1,5 +1,6 @@
 #include "flight/vehicle_stack.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 #include "flight/allocation/allocator_settings.hpp"
@@ -42,7 +43,11 @@ VehicleStack::VehicleStack(const FlyableAirframe& af, const hw::HardwareConfig& 
     alloc_af_.motor.torque_constant_Nm = a.motor.torque_constant_Nm * thrust_scale_N / a.motor.thrust_constant_N;
     alloc_af_.motor.thrust_constant_N = thrust_scale_N;
   }
-  alloc_ = make_allocator(o.allocator, alloc_af_, allocator_settings(af_.file));
+  AllocatorSettings settings = allocator_settings(af_.file);
+  // In thrust, the band's lower edge is at least what the motor gives at the idle throttle upl.
+  if (curve_) settings.upl = std::min(std::max(settings.upl, curve_->thrust_N(settings.upl, curve_->fallback_V()) / thrust_scale_N),
+                                      0.5 * (settings.upl + settings.uph));
+  alloc_ = make_allocator(o.allocator, alloc_af_, settings);
   pid_ = std::make_unique<PoseController>(pose_controller_gains(af_.file), *a.mass_kg, a.gravity_m_s2);
   if (a.inertia_kg_m2) pid_->set_inertia(*a.inertia_kg_m2);
   FlightLoopOptions lo = o.loop;

@@ -35,7 +35,8 @@ struct VehicleStackOptions {
   RadioSource* radio = nullptr;
   // The motors' thrust curve (flight/allocation/thrust_curve_map.hpp; the airframe file's motor.model):
   // the allocator then solves in thrust, its full scale the curve's thrust at throttle 1 at the map's
-  // fallback voltage (torque constant scaled with it: drag torque in proportion to thrust), and each
+  // fallback voltage (torque constant scaled with it: drag torque in proportion to thrust; the throttle
+  // band's lower edge upl at least the thrust the curve gives at throttle upl), and each
   // motor's thrust is sent as the curve's throttle at the measured battery voltage. null: the
   // allocator's throttles are sent as they are (the airframe's linear constants).
   std::shared_ptr<const ThrustCurveMap> thrust_curve;

@@ -136,6 +136,8 @@ class SimFlight {
   flight::FlightLoop& loop() { return stack_->loop(); }
   flight::FlightLog& log() { return log_; }
   const core::Airframe& airframe() const { return stack_->airframe(); }
+  // The airframe the allocator solves on (with the thrust curve's constants when the flight has one).
+  const core::Airframe& allocation_airframe() const { return stack_->allocation_airframe(); }
   // The board layout flown: the hardware file, or its simulation_layout for the airframe's arms.
   const hw::HardwareConfig& hardware() const { return hw_; }
   flight::Allocator& allocator() { return stack_->allocator(); }
