@@ -46,7 +46,7 @@ v=$("$MOMAV" validate momav --json --quiet |
     jq_py "'%d %d %d' % (d['mismatches'], d['as_configured']['mismatches'], d['as_configured']['not_settled'])")
 check docs/allocator.md "momav validate momav: run (a) mismatches, run (b) flagged and not settled" "0 451 43" "$v"
 
-# docs/sitl.md: the in-process orientation sweep (seed 1): orientation error mean 0.104 deg, position 15.9 mm.
+# docs/sitl.md: the in-process orientation sweep (seed 1): orientation error mean 0.104 deg, position 15.5 mm.
 {
   printf 't_s'; for k in $(seq 0 15); do printf ',ch%d' "$k"; done; printf ',link\n'
   for row in "0 0 0 0" "1 0 1 0" "3 1 1 0" "6 1 1 1" "56 0 1 0" "62 0 0 0" "63 0 0 0"; do
@@ -61,7 +61,7 @@ check docs/allocator.md "momav validate momav: run (a) mismatches, run (b) flagg
 } > "$tmp/sweep.csv"
 v=$("$MOMAV" -q fly --sim --fast --remote-script "$tmp/sweep.csv" --json --no-log --seed 1 2>/dev/null |
     jq_py "'%.3f %.1f' % (d['orientation_error_deg']['mean'], d['position_error_mm']['mean'])")
-check docs/sitl.md "momav fly --sim --fast --remote-script sweep.csv --seed 1: orientation (deg) and position (mm) error means" "0.104 15.9" "$v"
+check docs/sitl.md "momav fly --sim --fast --remote-script sweep.csv --seed 1: orientation (deg) and position (mm) error means" "0.104 15.5" "$v"
 
 # docs/sitl.md: the arm-motor fit's RMS errors (needs ../shared and the board firmware).
 log=../shared/reference/arm-actuator/steps-and-chirps.csv
