@@ -101,7 +101,7 @@ TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultPositionAndOrientationWithin1
   double max_gap_ms = 0;
   for (std::size_t r = 1; r < fl.rows.size(); ++r)
     max_gap_ms = std::max(max_gap_ms, 1e3 * (fl.rows[r][0] - fl.rows[r - 1][0]));
-  std::printf("position error mean: sitl %.1f mm, --sim (largest of 12 seeds) %.1f mm; orientation: sitl %.2f deg, --sim %.2f deg; "
+  std::printf("position error mean: sitl %.1f mm, --sim (largest of 12 seeds) %.1f mm; orientation: sitl %.3f deg, --sim %.3f deg; "
               "world CPU share %.1f %%, max lateness %.1f ms; longest flight tick interval %.1f ms\n",
               pos, pos_sim, ori, ori_sim, 100 * j["world"]["cpu_share"].get<double>(),
               j["world"]["max_lateness_ms"].get<double>(), max_gap_ms);
