@@ -95,3 +95,19 @@ TEST(CmdFlyThrustCurve, FittedMotorsThroughTheCurveFlyTheSweepAsWellAsLinearMoto
   }
   EXPECT_LE(pos_curve, 1.15 * pos_linear);
 }
+
+TEST(CmdFlyThrustCurve, FlightMotorIsReportedAndABadOneIsExitTwo) {
+  auto r = momav::test::run_momav("fly --sim --fast --trajectory hold --rest 0.5 --json --no-log");
+  ASSERT_EQ(r.status, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["simulation"]["flight_motor_model"], "tmotor_f100_8331");  // the airframe's motor.model
+  r = momav::test::run_momav("fly --sim --fast --trajectory hold --rest 0.5 --motor linear --json --no-log");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["simulation"]["flight_motor_model"], "linear");  // follows --motor
+  r = momav::test::run_momav("fly --sim --fast --trajectory hold --flight-motor no_such_motor --json --no-log");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no_such_motor"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
