@@ -115,7 +115,7 @@ TEST(Sitl, ScriptedOrientationSweepEndsWithoutFaultPositionAndOrientationWithin1
   EXPECT_LE(pos, 1.5 * pos_sim);
   // Both flights send each motor's thrust through the fitted curve the motors follow
   // (flight/allocation/thrust_curve_map.hpp), so the allocator's model is exact in thrust in both:
-  // unstalled SITL runs measured 0.84-0.85x of this reference (n = 4, docs/sitl.md).
+  // unstalled SITL runs measured 0.84-0.87x of this reference (n = 5, docs/sitl.md).
   EXPECT_LE(ori, 1.5 * ori_sim);
 }
 
