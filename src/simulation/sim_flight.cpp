@@ -15,6 +15,7 @@
 #include "io/data_paths.hpp"
 #include "io/errors.hpp"
 #include "io/interrupt.hpp"
+#include "simulation/motor_thrust_curve.hpp"
 
 namespace momav::simulation {
 using namespace momav::core;
@@ -163,6 +164,7 @@ SimFlight::SimFlight(const SimFlightOptions& o, const SetpointSource& sp) : o_(o
   if (!o.start_on_ground) vo.loop.setpoint_floor_below_arming_m = std::numeric_limits<double>::infinity();
   vo.remote = radio ? o.remote : nullptr;
   vo.radio = radio;
+  vo.thrust_curve = load_thrust_curve_map(o.flight_motor == "plant" ? po.motor_file : o.flight_motor);
   stack_ = std::make_unique<VehicleStack>(airframe_, hw_, *link_, pose, *flown, log_, vo);
   // Without a given duration the limit counts from arming (run()), so a late arming (no pose yet) can
   // nearly double the flight.
