@@ -97,10 +97,10 @@ flight:
     # The rotation at the loss is braked at this rate with the inertia above, the attitude dead-reckoned.
     angular_deceleration_rad_s2: 0.785
     torque_lag_s: 0.03            # arms (T + 1/K = 32 ms) and motors (20 ms) deliver a torque change
-    # d(true thrust) / d(modelled thrust) near hover: the fitted T-Motor curve (configs/motors/
-    # tmotor_f100_8331.yaml) at the hover throttle against thrust_constant_N above: changes from the
-    # trim are divided by it (test StalePoseConfig.TheThrustGainMatchesTheMotorCurve).
-    thrust_increment_gain: 1.8
+    # d(true thrust) / d(allocator's thrust) near hover: 1 while the flight maps thrust to throttle
+    # through the motors' fitted curve (motor.model); about 1.8 for the fitted T-Motor flown with the
+    # linear mu u output stage (--flight-motor linear). Changes from the trim are divided by it.
+    thrust_increment_gain: 1.0
   setpoint_relaxation:
     thrust_reserve: 0.15     # hover must fit in 85 % of each motor's max thrust (rest: control)
     max_rate_rad_s: 0.5      # the relaxed orientation set-point turns at most this fast
