@@ -34,8 +34,9 @@
 //    is the low-passed derivative). It carries the integrals' correction of the
 //    thrust model, which an open-loop m g would not.
 //  * changes from the trim (braking torque, m a) are divided by
-//    thrust_increment_gain: the true thrust change per change the allocator's
-//    linear model (mu u) expects near hover (the fitted T-Motor: about 1.8).
+//    thrust_increment_gain: the true thrust change per change the allocator
+//    expects near hover (1 with the flight's thrust-curve map; the fitted
+//    T-Motor behind a linear mu u output stage: about 1.8).
 //  * velocity: dead-reckoned from the last estimate: the force is the trim plus
 //    m a / gain, a the acceleration (<= max_acceleration_m_s2) that brings the
 //    predicted velocity to (0, 0, -descent_rate_m_s); from the predicted
