@@ -186,7 +186,8 @@ void FlightLoop::operator_step(double now, double dt, bool fresh) {
     pid_.preview(pose_sample_.position_m, pose_sample_.orientation, t, c.force_N, c.torque_Nm);
   }
   const OperatorStep st =
-      op_->step(now, dt, c, arming_.armed(), pose_sample_.position_m, pid_.velocity_estimate(), log_);
+      op_->step(now, dt, c, arming_.armed(), pose_sample_.position_m, pid_.velocity_estimate(), log_,
+                pose_sample_.orientation);
   if (st.cut) latch(Fault::RadioLinkLost, now, st.why);
   if (st.arm && arming_.state() == ArmState::Disarmed && !done_ && arming_.request_arm(fresh)) arm_now(now);
   if (st.disarm && arming_.armed()) {
@@ -200,6 +201,7 @@ void FlightLoop::arm_now(double now) {
   t_armed_ = now;
   if (t_first_armed_ < 0) t_first_armed_ = now;
   z_armed_ = pose_sample_.position_m.z();
+  if (relax_) relax_->set_rest_height(z_armed_);
   ever_armed_ = true;
   pid_.reset();
   shaper_.reset(pose_sample_.position_m, pose_sample_.orientation);  // set-points start where the drone is
@@ -216,7 +218,8 @@ void FlightLoop::arm_now(double now) {
 Setpoint FlightLoop::flown_setpoint(double now, double dt) {
   Setpoint sp = op_ ? op_->setpoint() : sp_.at(now - t_armed_);
   if (relax_) {
-    const RelaxationStep st = relax_->step(sp, now, dt, pose_sample_.position_m, pid_.velocity_estimate(), log_);
+    const RelaxationStep st =
+        relax_->step(sp, now, dt, pose_sample_.position_m, pid_.velocity_estimate(), log_, pose_sample_.orientation);
     if (st.disarm && arming_.armed()) {
       arming_.request_disarm();
       done_ = true;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 #include "core/hover_dual_newton.hpp"
@@ -178,24 +179,111 @@ Eigen::Quaterniond SetpointRelaxation::relax_target(const Eigen::Quaterniond& q_
   return target;
 }
 
-void SetpointRelaxation::begin_landing(const Eigen::Vector3d& p, double now, FlightLog& log, const char* why) {
+void SetpointRelaxation::begin_landing(const Eigen::Vector3d& p, double now, FlightLog& log, const char* why,
+                                       bool level_first) {
+  // After a failure whose scan found feasible orientations, the landing's level is relaxed as the
+  // commands were (the level one may not hover); otherwise it is flown as it is.
+  relax_landing_ = level_first && mode_ == RelaxationMode::Relaxing;
   mode_ = RelaxationMode::Landing;
   land_xy_ = p;
   z_.reset(p.z(), 0.0);
-  land_yaw_ = euler_zyx(out_q_.toRotationMatrix())[2];
+  land_q_ = relax_landing_ ? (out_q_ * correction_out_.conjugate()).normalized() : out_q_;
+  land_target_ = nearest_level(land_q_);
+  LevelFirstConfig lf = c_.level_first;
+  lf.enabled = lf.enabled && level_first;
+  level_ = LevelFirstLanding(lf);
+  level_started_ = false;  // begun in the next step(), with the measured orientation
   touchdown_since_ = -1;
   char line[FlightLog::kEventChars];
-  std::snprintf(line, sizeof line, "%s; landing at %.2f m/s (x, y, yaw held, level)", why,
-                c_.land_rate_m_s);
+  if (lf.enabled)
+    std::snprintf(line, sizeof line, "%s; landing (x, y, yaw held; level first, then down at %.2f m/s)", why,
+                  c_.land_rate_m_s);
+  else
+    std::snprintf(line, sizeof line, "%s; landing at %.2f m/s (x, y, yaw held, turning level while descending)", why,
+                  c_.land_rate_m_s);
   log.event(now, line);
+  const bool failure = std::strncmp(why, "failure reaction", 16) == 0;
+  if (failure)
+    std::snprintf(touchdown_why_, sizeof touchdown_why_, "touchdown: disarmed (failure landing)");
+  else
+    std::snprintf(touchdown_why_, sizeof touchdown_why_, "touchdown: disarmed (landing: %s)", why);
 }
 
 void SetpointRelaxation::land(const Eigen::Vector3d& p, double now, FlightLog& log, const char* why) {
-  if (mode_ != RelaxationMode::Landing) begin_landing(p, now, log, why);
+  if (mode_ != RelaxationMode::Landing) begin_landing(p, now, log, why, true);
+}
+
+Eigen::Quaterniond SetpointRelaxation::relaxed(const Eigen::Quaterniond& q_cmd, double now, double dt, long checks0) {
+  // The flown orientation is the command tilted by a body-frame correction; the rate limit applies
+  // to the correction only, so the command's own motion (and its angular-velocity feed-forward) is
+  // followed as before.
+  if (mode_ == RelaxationMode::Relaxing || relax_landing_) {
+    // What the scan left of this tick's budget (none in the scan's last tick).
+    int budget = scanned_ == kSphere && feas_.checks() == checks0 ? c_.checks_per_tick : 0;
+    if (!check_.active && now >= next_check_ - 1e-9) {
+      begin_check(check_, q_cmd);
+      next_check_ = now + c_.check_period_s;
+    }
+    Eigen::Quaterniond target;
+    if (advance_check(check_, budget, target)) correction_ = (check_.q_cmd.conjugate() * target).normalized();
+  }
+  correction_out_ = turn_towards(correction_out_, correction_, dt);
+  return (q_cmd * correction_out_).normalized();
+}
+
+void SetpointRelaxation::landing_step(RelaxationStep& out, double now, double dt, const Eigen::Vector3d& pos,
+                                      const Eigen::Vector3d& vel, const Eigen::Quaterniond& measured, long checks0,
+                                      FlightLog& log) {
+  // The orientation: towards level at max_rate_rad_s (relaxed after a failure), with its angular
+  // velocity as feed-forward.
+  const Eigen::Quaterniond before = land_q_;
+  land_q_ = turn_towards(land_q_, land_target_, dt);
+  const Eigen::AngleAxisd turn((land_q_ * before.conjugate()).normalized());
+  const Eigen::Vector3d w = dt > 0 ? Eigen::Vector3d(turn.axis() * turn.angle() / dt) : Eigen::Vector3d::Zero();
+  out_q_ = relax_landing_ ? relaxed(land_q_, now, dt, checks0) : land_q_;
+  // The measured tilt from where the set-point ends (level, or relaxed from it): the shaper that
+  // follows may still lag the set-point, so the drone itself must be there.
+  const double tilt = tilt_between_rad(measured, relax_landing_ ? out_q_ : land_target_);
+  if (!level_started_) {
+    level_.begin(z_.p, rest_z_, tilt);
+    level_started_ = true;
+  }
+  const bool setpoint_level = land_q_.angularDistance(land_target_) < 1e-9 &&
+                              (!relax_landing_ || correction_out_.angularDistance(correction_) < 1e-9);
+  const LevelFirstLanding::Phase phase = level_.phase();
+  const bool down = level_.step(z_.p, setpoint_level, tilt);
+  if (level_.phase() != phase) {
+    char line[FlightLog::kEventChars];
+    if (down)
+      std::snprintf(line, sizeof line, "landing: level (tilt %.1f deg), descending from %.2f m", tilt * 180.0 / M_PI,
+                    z_.p);
+    else
+      std::snprintf(line, sizeof line, "landing: tilt %.1f deg, holding %.2f m to level again", tilt * 180.0 / M_PI,
+                    level_.hold_z_m());
+    log.event(now, line);
+  }
+  z_.step(down ? z_.p - 10.0 : level_.hold_z_m(), c_.land_rate_m_s, c_.max_acceleration_m_s2, dt);
+  out.setpoint.position_m = Eigen::Vector3d(land_xy_.x(), land_xy_.y(), z_.p);
+  out.setpoint.velocity_m_s = Eigen::Vector3d(0, 0, z_.v);
+  out.setpoint.acceleration_m_s2 = Eigen::Vector3d(0, 0, z_.a);
+  out.setpoint.angular_velocity_rad_s = relax_landing_ ? Eigen::Vector3d::Zero() : w;
+  out.setpoint.angular_acceleration_rad_s2.setZero();
+  const bool still = std::abs(vel.z()) < c_.touchdown_speed_m_s;
+  const bool gap = pos.z() - z_.p >= c_.touchdown_gap_m;
+  if (down && still && gap) {
+    if (touchdown_since_ < 0) touchdown_since_ = now;
+    if (now - touchdown_since_ >= c_.touchdown_hold_s - 1e-9 && !touched_down_) {
+      touched_down_ = true;
+      out.disarm = true;
+      out.why = touchdown_why_;
+    }
+  } else {
+    touchdown_since_ = -1;
+  }
 }
 
 RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double dt, const Eigen::Vector3d& pos,
-                                        const Eigen::Vector3d& vel, FlightLog& log) {
+                                        const Eigen::Vector3d& vel, FlightLog& log, const Eigen::Quaterniond& measured) {
   RelaxationStep out;
   out.setpoint = cmd;
   const long checks0 = feas_.checks();
@@ -206,7 +294,8 @@ RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double 
 
   if (mode_ == RelaxationMode::Scanning) {
     if (!feas_.fully_actuated()) {
-      begin_landing(cmd.position_m, now, log, "failure reaction: the remaining actuators cannot control all six degrees of freedom");
+      begin_landing(cmd.position_m, now, log,
+                    "failure reaction: the remaining actuators cannot control all six degrees of freedom", false);
     } else {
       const int end = std::min(kSphere, scanned_ + c_.checks_per_tick);
       for (; scanned_ < end; ++scanned_)
@@ -214,7 +303,8 @@ RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double 
       if (scanned_ == kSphere) {
         char line[FlightLog::kEventChars];
         if (n_feasible_ == 0) {
-          begin_landing(cmd.position_m, now, log, "failure reaction: hover is feasible at no orientation (0 of 128 checked)");
+          begin_landing(cmd.position_m, now, log,
+                        "failure reaction: hover is feasible at no orientation (0 of 128 checked)", false);
         } else {
           mode_ = RelaxationMode::Relaxing;
           next_check_ = now;
@@ -229,45 +319,10 @@ RelaxationStep SetpointRelaxation::step(const Setpoint& cmd, double now, double 
     }
   }
 
-  if (mode_ == RelaxationMode::Landing) {
-    z_.step(z_.p - 10.0, c_.land_rate_m_s, c_.max_acceleration_m_s2, dt);
-    out.setpoint.position_m = Eigen::Vector3d(land_xy_.x(), land_xy_.y(), z_.p);
-    out.setpoint.velocity_m_s = Eigen::Vector3d(0, 0, z_.v);
-    out.setpoint.acceleration_m_s2 = Eigen::Vector3d(0, 0, z_.a);
-    out.setpoint.angular_velocity_rad_s.setZero();
-    out.setpoint.angular_acceleration_rad_s2.setZero();
-    out_q_ = turn_towards(out_q_, quaternion_zyx(0, 0, land_yaw_), dt);
-    const bool still = std::abs(vel.z()) < c_.touchdown_speed_m_s;
-    const bool gap = pos.z() - z_.p >= c_.touchdown_gap_m;
-    if (still && gap) {
-      if (touchdown_since_ < 0) touchdown_since_ = now;
-      if (now - touchdown_since_ >= c_.touchdown_hold_s - 1e-9 && !touched_down_) {
-        touched_down_ = true;
-        out.disarm = true;
-        out.why = "touchdown: disarmed (failure landing)";
-      }
-    } else {
-      touchdown_since_ = -1;
-    }
-  } else {
-    // Relaxing (and scanning): the flown orientation is the command tilted by
-    // a body-frame correction; the rate limit applies to the correction only,
-    // so the command's own motion (and its angular-velocity feed-forward) is
-    // followed as before.
-    if (mode_ == RelaxationMode::Relaxing) {
-      // What the scan left of this tick's budget (none in the scan's last tick).
-      int budget = scanned_ == kSphere && feas_.checks() == checks0 ? c_.checks_per_tick : 0;
-      if (!check_.active && now >= next_check_ - 1e-9) {
-        begin_check(check_, cmd.orientation);
-        next_check_ = now + c_.check_period_s;
-      }
-      Eigen::Quaterniond target;
-      if (advance_check(check_, budget, target))
-        correction_ = (check_.q_cmd.conjugate() * target).normalized();
-    }
-    correction_out_ = turn_towards(correction_out_, correction_, dt);
-    out_q_ = (cmd.orientation * correction_out_).normalized();
-  }
+  if (mode_ == RelaxationMode::Landing)
+    landing_step(out, now, dt, pos, vel, measured, checks0, log);
+  else
+    out_q_ = relaxed(cmd.orientation, now, dt, checks0);
 
   out.setpoint.orientation = out_q_;
   const double relax = out_q_.angularDistance(cmd.orientation);

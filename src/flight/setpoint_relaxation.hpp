@@ -26,10 +26,16 @@
 //    command times a body-frame tilt, and the rate limit applies to the tilt,
 //    so the command's own motion and angular-velocity feed-forward are
 //    followed unchanged. Position set-points are not changed.
-//  * **land**: x, y and yaw held, roll and pitch turned to level at
-//    max_rate_rad_s, z descending at land_rate_m_s (the navigator's axis
-//    limiter, flight/operator/operator_navigator.hpp, as the operator's link-loss
-//    landing); touchdown (the set-point touchdown_gap_m below the drone while
+//  * **land**: x, y and the heading held, the orientation set-point turned to
+//    the nearest level one at max_rate_rad_s (after a failure whose scan found
+//    feasible orientations: relaxed from level as above), z by the navigator's
+//    axis limiter (flight/operator/operator_navigator.hpp) at land_rate_m_s.
+//    Level first (flight/level_first_landing.hpp): the height is held (or
+//    climbed to the turn clearance) until the set-point is level and the
+//    measured tilt from it is within level_tolerance; then down. A failure
+//    landing where hover is feasible nowhere (or the actuators no longer span
+//    six degrees of freedom) cannot hold its height: it turns while it
+//    descends. Touchdown (the set-point touchdown_gap_m below the drone while
 //    |vz| < touchdown_speed_m_s for touchdown_hold_s, the rule of
 //    flight/operator/operator_logic.hpp) disarms and ends the flight. Latched.
 // Numbers: the airframe file's `flight: setpoint_relaxation:` section.
@@ -45,6 +51,7 @@
 #include "core/hover_problem.hpp"
 #include "core/wrench_map.hpp"
 #include "flight/flight_log.hpp"
+#include "flight/level_first_landing.hpp"
 #include "flight/operator/operator_navigator.hpp"
 #include "flight/setpoint_trajectory.hpp"
 
@@ -68,6 +75,8 @@ struct SetpointRelaxationConfig {
   double land_rate_m_s = 0.3;
   double max_acceleration_m_s2 = 0.5;
   double touchdown_gap_m = 0.10, touchdown_speed_m_s = 0.05, touchdown_hold_s = 0.3;
+  // Level first, then down (keys level_first, level_tolerance_deg, turn_clearance_m).
+  LevelFirstConfig level_first;
 };
 // The airframe file's `flight: setpoint_relaxation:` section (all keys
 // optional; absent section: defaults). InputError naming file and field.
@@ -122,8 +131,12 @@ class SetpointRelaxation {
   // In the tick a new failure was detected (failures: all detected so far).
   void on_failures(const core::ActuatorFailures& failures, double now_s, FlightLog& log);
   // Every armed tick: the commanded set-point in, the one to fly out.
+  // orientation: the measured one (the landing descends only once it is level).
   RelaxationStep step(const Setpoint& commanded, double now_s, double dt_s, const Eigen::Vector3d& position_m,
-                      const Eigen::Vector3d& velocity_m_s, FlightLog& log);
+                      const Eigen::Vector3d& velocity_m_s, FlightLog& log,
+                      const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity());
+  // The height the drone rests at (the arming height): the landing's turn clearance counts from it.
+  void set_rest_height(double z_m) { rest_z_ = z_m; }
 
   // A controlled landing for another reason (time limit, end of the set-points, a signal, the
   // operator's `land`): the landing below from `position_m`; `why` starts the log line. No-op when
@@ -132,6 +145,8 @@ class SetpointRelaxation {
 
   RelaxationMode mode() const { return mode_; }
   bool landing() const { return mode_ == RelaxationMode::Landing; }
+  // Landing: still holding its height to turn level (false once descending, or not landing).
+  bool leveling() const { return landing() && level_.phase() == LevelFirstLanding::Phase::Leveling; }
   // Largest angle between the flown and the commanded orientation so far (rad).
   double max_relaxation_rad() const { return max_relax_; }
   // Ticks in which the flown orientation differed from the commanded one.
@@ -160,7 +175,14 @@ class SetpointRelaxation {
   // Up to `budget` feasibility tests; true when the check is done (target set).
   bool advance_check(Check& k, int& budget, Eigen::Quaterniond& target) const;
 
-  void begin_landing(const Eigen::Vector3d& position_m, double now_s, FlightLog& log, const char* why);
+  // level_first false: a failure landing that cannot hold its height (turns while descending).
+  void begin_landing(const Eigen::Vector3d& position_m, double now_s, FlightLog& log, const char* why,
+                     bool level_first);
+  // The relaxed orientation for the command q_cmd (Relaxing, and a landing after a failure).
+  Eigen::Quaterniond relaxed(const Eigen::Quaterniond& q_cmd, double now_s, double dt_s, long checks0);
+  void landing_step(RelaxationStep& out, double now_s, double dt_s, const Eigen::Vector3d& position_m,
+                    const Eigen::Vector3d& velocity_m_s, const Eigen::Quaterniond& orientation, long checks0,
+                    FlightLog& log);
   Eigen::Quaterniond turn_towards(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to, double dt) const;
 
   SetpointRelaxationConfig c_;
@@ -180,8 +202,13 @@ class SetpointRelaxation {
   // Landing.
   AxisLimiter z_;
   Eigen::Vector3d land_xy_ = Eigen::Vector3d::Zero();
-  double land_yaw_ = 0, touchdown_since_ = -1;
+  Eigen::Quaterniond land_q_ = Eigen::Quaterniond::Identity();       // turning towards land_target_
+  Eigen::Quaterniond land_target_ = Eigen::Quaterniond::Identity();  // level, the heading kept
+  LevelFirstLanding level_;
+  bool level_started_ = false, relax_landing_ = false;
+  double rest_z_ = 0, touchdown_since_ = -1;
   bool touched_down_ = false;
+  char touchdown_why_[FlightLog::kEventChars] = "touchdown: disarmed";
 };
 
 }  // namespace momav::flight

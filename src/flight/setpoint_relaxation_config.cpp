@@ -38,8 +38,17 @@ SetpointRelaxationConfig config_from(const YAML::Node& flight, const std::string
     const std::string key = io::yaml_key(kv.first, file, "flight.setpoint_relaxation");
     const std::string field = "flight.setpoint_relaxation." + key;
     try {
-      if (key == "enabled") {
-        c.enabled = kv.second.as<bool>();
+      if (key == "enabled" || key == "level_first") {
+        (key == "enabled" ? c.enabled : c.level_first.enabled) = kv.second.as<bool>();
+        continue;
+      }
+      if (key == "level_tolerance_deg" || key == "turn_clearance_m") {
+        const double v = kv.second.as<double>();
+        const bool tol = key == "level_tolerance_deg";
+        if (!std::isfinite(v) || (tol ? !(v > 0 && v <= 45) : !(v >= 0 && v <= 5)))
+          throw InputError(file, field, tol ? "must be above 0 and at most 45 (degrees)" : "must be from 0 to 5 (m)");
+        if (tol) c.level_first.level_tolerance_rad = v * M_PI / 180.0;
+        else c.level_first.turn_clearance_m = v;
         continue;
       }
       if (key == "bisection_steps") {
@@ -65,7 +74,8 @@ SetpointRelaxationConfig config_from(const YAML::Node& flight, const std::string
       }
       if (!known) throw InputError(file, field, "unknown key");
     } catch (const YAML::Exception&) {
-      throw InputError(file, field, key == "enabled" ? "expected true or false" : "expected a number");
+      throw InputError(file, field,
+                       key == "enabled" || key == "level_first" ? "expected true or false" : "expected a number");
     }
   }
   return c;

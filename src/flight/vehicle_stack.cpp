@@ -40,12 +40,13 @@ VehicleStack::VehicleStack(const FlyableAirframe& af, const hw::HardwareConfig& 
   lo.shaper = setpoint_shaper_config(af_.file);
   lo.stale_pose = stale_pose_config(af_.file);
   loop_ = std::make_unique<FlightLoop>(a, *alloc_, *pid_, link, pose, setpoints, log, lo);
+  // After a detected failure: relax the orientation set-point, or land (docs/faults.md).
+  const SetpointRelaxationConfig rc = setpoint_relaxation_config(af_.file);
   if (o.radio) {
-    op_ = std::make_unique<OperatorLogic>(*o.remote, *o.radio);
+    op_ = std::make_unique<OperatorLogic>(*o.remote, *o.radio, rc.level_first);  // its link-loss landing: level first
     loop_->set_operator(op_.get());
   }
-  // After a detected failure: relax the orientation set-point, or land (docs/faults.md).
-  relax_ = std::make_unique<SetpointRelaxation>(a, setpoint_relaxation_config(af_.file));
+  relax_ = std::make_unique<SetpointRelaxation>(a, rc);
   loop_->set_setpoint_relaxation(relax_.get());
 }
 

@@ -3,13 +3,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 namespace momav::flight {
 
-OperatorLogic::OperatorLogic(const RemoteConfig& c, RadioSource& radio) : c_(c), radio_(radio), in_(c), nav_(c) {}
+OperatorLogic::OperatorLogic(const RemoteConfig& c, RadioSource& radio, const LevelFirstConfig& lf)
+    : c_(c), radio_(radio), in_(c), nav_(c), level_(lf) {}
 
 OperatorStep OperatorLogic::step(double now, double dt, ArmingChecks ck, bool armed, const Eigen::Vector3d& pos,
-                                 const Eigen::Vector3d& vel, FlightLog& log) {
+                                 const Eigen::Vector3d& vel, FlightLog& log, const Eigen::Quaterniond& measured) {
   OperatorStep out;
   char line[FlightLog::kEventChars];
   radio_.poll(now, in_);
@@ -31,7 +33,8 @@ OperatorStep OperatorLogic::step(double now, double dt, ArmingChecks ck, bool ar
       failsafe_ = "link_loss_land";
       landing_ = true;
       nav_.begin_landing();
-      std::snprintf(line, sizeof line, "radio link lost (%s); reaction land at %.2f m/s", cause, c_.land_rate_m_s);
+      std::snprintf(line, sizeof line, "radio link lost (%s); reaction land (x, y, yaw held; level first, then down at %.2f m/s)",
+                    cause, c_.land_rate_m_s);
       log.event(now, line);
     } else {
       log.event(now, "radio link lost (disarmed)");
@@ -53,10 +56,29 @@ OperatorStep OperatorLogic::step(double now, double dt, ArmingChecks ck, bool ar
       out.why = "disarmed by the arm switch during the link-loss landing";
       return out;
     }
+    // Level first: the navigator holds the height until its roll and pitch are 0 and the drone is
+    // within the tolerance of level.
+    const double tilt = tilt_between_rad(measured, nearest_level(measured));
+    if (!level_started_) {
+      level_.begin(nav_.setpoint().position_m.z(), rest_z_, tilt);
+      level_started_ = true;
+    }
+    const LevelFirstLanding::Phase phase = level_.phase();
+    const bool down = level_.step(nav_.setpoint().position_m.z(), nav_.level(), tilt);
+    if (level_.phase() != phase) {
+      if (down)
+        std::snprintf(line, sizeof line, "landing: level (tilt %.1f deg), descending from %.2f m", tilt * 180.0 / M_PI,
+                      nav_.setpoint().position_m.z());
+      else
+        std::snprintf(line, sizeof line, "landing: tilt %.1f deg, holding %.2f m to level again", tilt * 180.0 / M_PI,
+                      level_.hold_z_m());
+      log.event(now, line);
+    }
+    nav_.set_landing_hold(down ? std::nullopt : std::optional<double>(level_.hold_z_m()));
     nav_.update(dt, in_);
     const bool still = std::abs(vel.z()) < c_.touchdown_speed_m_s;
     const bool gap = pos.z() - nav_.setpoint().position_m.z() >= c_.touchdown_gap_m;
-    if (still && gap) {
+    if (down && still && gap) {
       if (touchdown_since_ < 0) touchdown_since_ = now;
       if (now - touchdown_since_ >= c_.touchdown_hold_s - 1e-9) {
         out.disarm = true;
@@ -90,6 +112,7 @@ OperatorStep OperatorLogic::step(double now, double dt, ArmingChecks ck, bool ar
   switch (gate_.update(switch_up, ck)) {
     case ArmingGate::Action::Arm:
       out.arm = true;
+      rest_z_ = pos.z();
       nav_.reset(in_);
       break;
     case ArmingGate::Action::Disarm:

@@ -3,8 +3,10 @@
 // RemoteInput), arming by switch (operator_arming.hpp), set-points from the
 // sticks and trajectory switches (operator_navigator.hpp) and the reaction
 // to a lost radio link:
-//   land (default): descend at land_rate_m_s with x, y, yaw held and roll,
-//     pitch level; touchdown (the set-point touchdown_gap_m below the drone
+//   land (default): x, y, yaw held, roll and pitch to level, then descend at
+//     land_rate_m_s: level first (flight/level_first_landing.hpp: the height held,
+//     or climbed to the turn clearance, until the set-point is level and the
+//     measured tilt is within the tolerance); touchdown (the set-point touchdown_gap_m below the drone
 //     while |vz| < touchdown_speed_m_s for touchdown_hold_s) disarms and ends
 //     the flight. Latched: the link coming back does not resume the flight
 //     (the arm switch down still disarms at once).
@@ -14,6 +16,7 @@
 #include <array>
 
 #include "flight/flight_log.hpp"
+#include "flight/level_first_landing.hpp"
 #include "flight/operator/operator_arming.hpp"
 #include "flight/operator/operator_navigator.hpp"
 #include "flight/operator/remote_input.hpp"
@@ -34,14 +37,16 @@ struct OperatorStep {
 class OperatorLogic {
  public:
   static constexpr int kMaxRejections = 64;
-  OperatorLogic(const RemoteConfig& c, RadioSource& radio);
+  OperatorLogic(const RemoteConfig& c, RadioSource& radio, const LevelFirstConfig& level_first = {});
 
   // The set-point the drone would get if it armed now (for the wrench check).
   Setpoint preview_setpoint() const { return nav_.target_setpoint(in_); }
   // One tick. `checks` comes filled with what the flight loop knows (fault,
   // pose freshness, battery, wrench preview); the remote's part is added here.
+  // orientation: the measured one (the link-loss landing descends once level).
   OperatorStep step(double now_s, double dt_s, ArmingChecks checks, bool armed, const Eigen::Vector3d& position_m,
-                    const Eigen::Vector3d& velocity_m_s, FlightLog& log);
+                    const Eigen::Vector3d& velocity_m_s, FlightLog& log,
+                    const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity());
   const Setpoint& setpoint() const { return nav_.setpoint(); }
 
   const RemoteInput& input() const { return in_; }
@@ -64,7 +69,9 @@ class OperatorLogic {
   int n_rej_ = 0;
   int link_losses_ = 0;
   bool link_prev_ = false, landing_ = false, said_switch_up_ = false;
-  double touchdown_since_ = -1;
+  double touchdown_since_ = -1, rest_z_ = 0;
+  LevelFirstLanding level_;
+  bool level_started_ = false;
   const char* failsafe_ = nullptr;
 };
 

@@ -130,7 +130,7 @@ void StickNavigator::advance(double dt, const RemoteInput& in) {
   if (mode_ == Mode::Landing) {
     pos_[0].step(pos_[0].p, vmax, amax, dt);
     pos_[1].step(pos_[1].p, vmax, amax, dt);
-    pos_[2].step(pos_[2].p - 10.0, std::min(vmax, c_.land_rate_m_s), amax, dt);
+    pos_[2].step(landing_hold_z_ ? *landing_hold_z_ : pos_[2].p - 10.0, std::min(vmax, c_.land_rate_m_s), amax, dt);
     ang_[0].step(0.0, wmax, almax, dt);
     ang_[1].step(0.0, wmax, almax, dt);
     ang_[2].step(ang_[2].p, wmax, almax, dt);

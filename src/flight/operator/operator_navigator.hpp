@@ -10,6 +10,8 @@
 // No allocation.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
+#include <optional>
 
 #include "flight/operator/remote_input.hpp"
 #include "flight/setpoint_trajectory.hpp"
@@ -38,6 +40,11 @@ class StickNavigator {
   // At arming: the limited set-point starts at the stick targets, at rest.
   void reset(const RemoteInput& in);
   void begin_landing();
+  // Landing: the height to hold (climbed or descended to at the land rate) while it levels; nullopt:
+  // descend (flight/level_first_landing.hpp).
+  void set_landing_hold(std::optional<double> z_m) { landing_hold_z_ = z_m; }
+  // Roll and pitch of the set-point at 0 (the landing has levelled).
+  bool level() const { return std::abs(ang_[0].p) < 1e-9 && std::abs(ang_[1].p) < 1e-9; }
   // Advances the set-point by dt (the remote's inputs as they are now). The
   // set-point's accelerations (the pose controller's feed-forward) pass the
   // moving-average filter of navigation.feedforward_filter (0.1: new = old +
@@ -61,6 +68,7 @@ class StickNavigator {
   double traj_t_ = 0;
   Eigen::Vector3d traj_origin_ = Eigen::Vector3d::Zero();
   Eigen::Quaterniond traj_q0_ = Eigen::Quaterniond::Identity();
+  std::optional<double> landing_hold_z_;
   bool run_prev_ = true;  // a switch already up at arming does not start a trajectory
   Setpoint sp_;
   // Feed-forward accelerations: the running trajectory's (raw) and the filtered ones.
