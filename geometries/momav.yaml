@@ -64,15 +64,22 @@ pose_controller:
   position: {P: 100, I: 200, D: 18, integral_limit_N: 10}
   max_force_N: 10      # wrench set-points beyond these are rejected (clamped)
   max_torque_Nm: 1.5
-# Landing legs for the simulator's ground contact (sim/ground_contact.hpp).
-# The reference gives no landing gear: assumed three legs below the lower arms
-# (1, 3, 5), tips 0.22 m below the body origin; stiffness, damping and friction
-# chosen for a firm, well-damped stand (not measured).
+# Where the drone touches the ground (core/ground_geometry.hpp, plant/ground_contact.hpp): the legs
+# carry it; the motors (the arms' positions), the propellers and the hull touching with the motors
+# running is a crash. The reference gives no landing gear: assumed three legs below the lower arms
+# (1, 3, 5), tips 0.22 m below the body origin; stiffness, damping and friction chosen for a firm,
+# well-damped stand (not measured). Propellers: 8.3 inch (DJI Mavic Pro 8331), radius 0.105 m; the
+# paper's diagonals (590 mm with, 412 mm without propellers) agree: 2 x (0.189 + 0.105) = 0.589 m.
+# Hull: the top and bottom of the body between the arms' roots (assumed, not measured).
 ground_contact:
   legs_m:
     - [0.0772, 0.1336, -0.22]
     - [-0.1543, 0.0000, -0.22]
     - [0.0772, -0.1336, -0.22]
+  propeller_radius_m: 0.105
+  hull_m:
+    - [0, 0, 0.10]
+    - [0, 0, -0.10]
   stiffness_N_m: 5000
   damping_N_s_m: 80
   friction: 0.5
@@ -104,3 +111,10 @@ flight:
     touchdown_gap_m: 0.10
     touchdown_speed_m_s: 0.05
     touchdown_hold_s: 0.3
+    # Every controlled landing levels first (src/flight/level_first_landing.hpp): height held until the
+    # set-point is level and the measured tilt within 10 deg (half the legs' tip-over angle, 19.3 deg);
+    # started lower than 0.15 m over the rest height and tilted, it climbs there first (a propeller
+    # reaches 0.294 m from the body origin, which rests 0.22 m up: a turn needs 0.074 m, twice that).
+    level_first: true
+    level_tolerance_deg: 10
+    turn_clearance_m: 0.15

@@ -157,6 +157,8 @@ nlohmann::json outcome_json(const FlightOutcome& o) {
           {"max_orientation_error_deg", o.max_orientation_error_deg},
           {"impact_speed_m_s", opt(o.impact_speed_m_s)},
           {"motors_stopped_at_height_m", opt(o.cut_height_m)},
+          {"down_off_legs", o.down_off_legs.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.down_off_legs)},
+          {"down_off_legs_at_s", opt(o.down_off_legs_at_s)},
           {"pose_rejections",
            {{"non_finite", o.pose_rejected[0]},
             {"outside_volume", o.pose_rejected[1]},
@@ -313,7 +315,8 @@ nlohmann::json injections_json(const SimFlight& f) {
                         {"max_orientation_error_deg", g.max_orientation_error_deg},
                         {"max_armed_touchdown_speed_m_s", g.max_armed_touchdown_speed_m_s},
                         {"max_touchdown_speed_m_s", g.max_touchdown_speed_m_s},
-                        {"motors_stopped_height_m", g.motors_stopped_height_m}}}};
+                        {"motors_stopped_height_m", g.motors_stopped_height_m},
+                        {"frame_contact", g.frame_contact.empty() ? nlohmann::json(nullptr) : nlohmann::json(g.frame_contact)}}}};
   if (const SimMocapPoseSource* m = f.mocap_pose_source()) j["pose_frames_faulted"] = m->frames_faulted();
   return j;
 }
@@ -450,7 +453,8 @@ void run_hardware(const Args& a) {
   f.run();
   const nlohmann::json failures = detected_failures_json(f.loop().failure_detector(), {});
   set_exit_status(finish(a, f.log(), f.loop().fault(), f.loop().signals() > 0, f.elapsed_s(),
-                         flight_outcome(f.log(), f.loop(), f.operator_logic()), realtime, &failures));
+                         flight_outcome(f.log(), f.loop(), f.operator_logic(), outcome_thresholds(f.airframe_file())),
+                         realtime, &failures));
 }
 
 void run(const Args& a) {

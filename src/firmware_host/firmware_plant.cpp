@@ -38,7 +38,7 @@ FirmwarePlant::FirmwarePlant(const Airframe& airframe, const hw::HardwareConfig&
     opts_.motor.fitted = fitted_.get();
   }
   body_.state() = o.initial;
-  if (o.ground) ground_ = std::make_unique<plant::GroundContact>(*o.ground, *airframe.mass_kg, airframe.gravity_m_s2);
+  if (o.ground) ground_ = std::make_unique<plant::GroundContact>(*o.ground, airframe);  // legs, hull, motors, propellers
   for (int i = 0; i < hw::kMomavArms; ++i) motors_[i] = plant::SimulatedMotor(opts_.motor);
   for (int s = 0; s < hw::kMomavArms; ++s) slot_of_motor_[wiring.motor_slot_arms[s]] = s;
   for (int k = 0; k < hw::kArmControllers; ++k)
@@ -67,6 +67,7 @@ void FirmwarePlant::advance(double dt) {
       const Eigen::Vector3d fi = motors_[i].thrust_N() * n;
       f += fi;
       m += arm.position_m.cross(fi) + double(arm.spin) * motors_[i].torque_Nm() * n;
+      if (ground_) ground_->set_propeller_normal(i, n);
     }
     if (ground_) ground_->add_wrench(body_.state(), t_, f, m);
     body_.step(f, m, h);

@@ -1,8 +1,11 @@
 #include "flight/flight_outcome.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "core/airframe_file.hpp"
 #include "flight/flight_log.hpp"
 #include "flight/flight_loop.hpp"
 #include "flight/operator/operator_logic.hpp"
@@ -86,12 +89,43 @@ FlightOutcome observe(const FlightLog& log, const FlightLoop& loop, const Operat
 
 }  // namespace
 
-FlightOutcome flight_outcome(const FlightLog& log, const FlightLoop& loop, const OperatorLogic* op) {
+FlightOutcome flight_outcome(const FlightLog& log, const FlightLoop& loop, const OperatorLogic* op,
+                             const OutcomeThresholds& t) {
   FlightOutcome r = observe(log, loop, op);
   r.impact_speed_m_s = r.touchdown_speed_m_s;
-  classify_outcome(r, log);
+  classify_outcome(r, log, t);
   return r;
 }
+
+OutcomeThresholds outcome_thresholds(const core::AirframeFile& file) {
+  OutcomeThresholds t;
+  t.ground = core::ground_geometry(file);
+  for (const core::Arm& a : file.airframe.arms) t.motors_m.push_back(a.position_m);
+  return t;
+}
+
+namespace {
+// The ground rule of classify_outcome for one row: "tipped", "sunk" or nullptr.
+const char* down_off_legs(const FlightLogRow& x, double z_arm, const OutcomeThresholds& t) {
+  const core::GroundGeometry& g = *t.ground;
+  const Eigen::Vector3d p(x.position_m[0], x.position_m[1], x.position_m[2]);
+  const Eigen::Quaterniond q(x.orientation_wxyz[0], x.orientation_wxyz[1], x.orientation_wxyz[2],
+                             x.orientation_wxyz[3]);
+  if (!(q.norm() > 0.5)) return nullptr;
+  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+  const double rest_z = z_arm, ground = z_arm - core::leg_rest_depth_m(g);
+  if (p.z() < rest_z - t.sunk_m) return "sunk";
+  // The lowest point of the frame: legs, hull, motors, and each propeller as a ball of its radius
+  // about its motor (the flight does not model the disc's plane: the farthest it can reach).
+  double low = std::numeric_limits<double>::infinity();
+  for (const auto& r : g.legs_m) low = std::min(low, (R * r).z());
+  for (const auto& r : g.hull_m) low = std::min(low, (R * r).z());
+  for (const auto& r : t.motors_m) low = std::min(low, (R * r).z() - g.propeller_radius_m);
+  const bool near_ground = p.z() + low < ground + t.ground_tolerance_m;
+  if (near_ground && !core::stands_on_legs(g, R.transpose() * Eigen::Vector3d::UnitZ())) return "tipped";
+  return nullptr;
+}
+}  // namespace
 
 void classify_outcome(FlightOutcome& r, const FlightLog& log, const OutcomeThresholds& t) {
   const auto& rows = log.rows();
@@ -99,8 +133,10 @@ void classify_outcome(FlightOutcome& r, const FlightLog& log, const OutcomeThres
   r.max_position_error_m = 0;
   r.max_orientation_error_deg = 0;
   r.cut_height_m.reset();
+  r.down_off_legs_at_s.reset();
+  r.down_off_legs.clear();
   bool lost = false;
-  double bad_since = -1, z_arm = 0;
+  double bad_since = -1, z_arm = 0, off_since = -1;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const FlightLogRow& x = rows[k];
     const bool is_armed = x.state == armed;
@@ -109,8 +145,21 @@ void classify_outcome(FlightOutcome& r, const FlightLog& log, const OutcomeThres
     if (is_armed && (k + 1 == rows.size() || rows[k + 1].state != armed))
       r.cut_height_m = std::max(0.0, double(x.position_m[2]) - z_arm);
     if (!is_armed) {
-      bad_since = -1;
+      bad_since = off_since = -1;
       continue;
+    }
+    // Down on something other than the legs (measured poses only: the open-loop descent logs its
+    // prediction with both error columns 0).
+    const bool predicted = x.position_error_mm == 0.0f && x.orientation_error_deg == 0.0f;
+    const char* off = t.ground && !predicted ? down_off_legs(x, z_arm, t) : nullptr;
+    if (!off) {
+      off_since = -1;
+    } else {
+      if (off_since < 0) off_since = x.t_s;
+      if (x.t_s - off_since >= t.ground_hold_s - 1e-9 && !r.down_off_legs_at_s) {
+        r.down_off_legs_at_s = off_since;
+        r.down_off_legs = off;
+      }
     }
     const double pe = 1e-3 * x.position_error_mm, oe = x.orientation_error_deg;
     r.max_position_error_m = std::max(r.max_position_error_m, pe);
@@ -125,7 +174,7 @@ void classify_outcome(FlightOutcome& r, const FlightLog& log, const OutcomeThres
   }
   const bool hard_impact = r.impact_speed_m_s && *r.impact_speed_m_s > t.touchdown_speed_m_s;
   const bool cut_high = r.cut_height_m && *r.cut_height_m > t.cut_height_m;
-  if (hard_impact || cut_high)
+  if (hard_impact || cut_high || r.down_off_legs_at_s)
     r.outcome = "crashed";
   else if (lost)
     r.outcome = "lost_control";

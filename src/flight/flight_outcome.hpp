@@ -12,7 +12,18 @@
 // that applies:
 //   crashed         ground contact faster than touchdown_speed_m_s, or the
 //                   motors stopped (disarm, fault, end) higher than
-//                   cut_height_m over the arming height;
+//                   cut_height_m over the arming height, or (with the
+//                   airframe's ground geometry, core/ground_geometry.hpp) the
+//                   drone down on something other than its legs while armed,
+//                   from the pose for at least ground_hold_s: tipped (some
+//                   part of the frame within ground_tolerance_m of the
+//                   ground, which is the legs' rest depth below the arming
+//                   height, while the vertical through the centre of mass
+//                   misses the legs' support polygon: beyond the tip-over
+//                   angle) or sunk (the body origin more than sunk_m below
+//                   its rest height: the legs are not under it). Rows of the
+//                   open-loop stale-pose descent (error columns 0) are
+//                   predictions, not measurements, and are not judged;
 //   lost_control    position error beyond position_error_m or orientation
 //                   error beyond orientation_error_deg for longer than
 //                   error_hold_s while armed;
@@ -21,9 +32,12 @@
 //                   and the drone is down intact;
 //   completed       the set-points were flown to their end;
 //   landed          otherwise (the time limit's landing, the operator's).
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/ground_geometry.hpp"
 
 namespace momav::flight {
 
@@ -53,6 +67,8 @@ struct FlightOutcome {
   double max_position_error_m = 0, max_orientation_error_deg = 0;
   std::optional<double> impact_speed_m_s;   // fastest ground contact after take-off while armed
   std::optional<double> cut_height_m;       // height over the arming height where the motors stopped last
+  std::optional<double> down_off_legs_at_s;  // first time the drone was down tipped over or sunk (armed)
+  std::string down_off_legs;                 // "tipped" or "sunk" (empty: never)
   std::string outcome;  // completed | landed | failsafe_landed | crashed | lost_control | aborted
 };
 
@@ -62,7 +78,13 @@ struct OutcomeThresholds {
   double position_error_m = 0.5;
   double orientation_error_deg = 30.0;
   double error_hold_s = 0.5;
+  // The ground rule (above); without a geometry it is not applied.
+  std::optional<core::GroundGeometry> ground;
+  std::vector<Eigen::Vector3d> motors_m;  // the arms' positions (body frame)
+  double ground_tolerance_m = 0.01, sunk_m = 0.05, ground_hold_s = 0.1;
 };
+// The thresholds above with the airframe's ground geometry (its ground_contact: section and arms).
+OutcomeThresholds outcome_thresholds(const core::AirframeFile& file);
 
 struct FlightLogRow;
 // Vertical speed (m/s, >= 0) at row k: the least-squares slope of z over the
@@ -75,7 +97,8 @@ std::optional<double> descent_speed_before(const std::vector<FlightLogRow>& rows
                                            double window_s = 0.1);
 
 // Ends in classify_outcome().
-FlightOutcome flight_outcome(const FlightLog& log, const FlightLoop& loop, const OperatorLogic* op);
+FlightOutcome flight_outcome(const FlightLog& log, const FlightLoop& loop, const OperatorLogic* op,
+                             const OutcomeThresholds& t = {});
 // Sets the evidence and `outcome` from the log and the facts above (call again after changing them).
 void classify_outcome(FlightOutcome& r, const FlightLog& log, const OutcomeThresholds& t = {});
 // 0 for completed and landed, 4 for crashed and lost_control, 130 for aborted, 3 for failsafe_landed.

@@ -46,6 +46,7 @@ class OnboardFlight {
   FlightLoop& loop() { return stack_->loop(); }
   FlightLog& log() { return log_; }
   OperatorLogic* operator_logic() { return stack_->operator_logic(); }
+  const core::AirframeFile& airframe_file() const { return stack_->airframe_file(); }
   double elapsed_s() const;
 
  private:

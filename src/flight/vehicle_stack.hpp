@@ -61,6 +61,7 @@ class VehicleStack {
 
   const core::Airframe& airframe() const { return af_.airframe; }
   const std::string& airframe_path() const { return af_.path; }
+  const core::AirframeFile& airframe_file() const { return af_.file; }
   Allocator& allocator() { return *alloc_; }
   PoseController& controller() { return *pid_; }
   FlightLoop& loop() { return *loop_; }

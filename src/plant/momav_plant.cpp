@@ -43,7 +43,7 @@ MomavPlant::MomavPlant(const Airframe& airframe, const hw::HardwareConfig& wirin
     opts_.motor.fitted = fitted_.get();
   }
   body_.state() = o.initial;
-  if (o.ground) ground_ = std::make_unique<GroundContact>(*o.ground, *airframe.mass_kg, airframe.gravity_m_s2);
+  if (o.ground) ground_ = std::make_unique<GroundContact>(*o.ground, airframe);  // legs, hull, motors, propellers
   for (int i = 0; i < n_; ++i) {
     const bool rotating = airframe.arms[std::size_t(i)].kind == ArmKind::Rotating;
     arms_[i] = ArmActuator(o.arm, o.physics_step_s, rotating ? o.initial_arm_angle_rad[i] : 0.0);
@@ -91,7 +91,10 @@ void MomavPlant::advance(double dt) {
     }
     Eigen::Vector3d f, m;
     actuator_wrench(f, m);
-    if (ground_) ground_->add_wrench(body_.state(), t_, f, m);
+    if (ground_) {
+      for (int i = 0; i < n_; ++i) ground_->set_propeller_normal(i, af_.arms[std::size_t(i)].thrust_at_angle(arms_[i].angle()));
+      ground_->add_wrench(body_.state(), t_, f, m);
+    }
     body_.step(f, m, h);
     t_ += h;
   }

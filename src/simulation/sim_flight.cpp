@@ -292,13 +292,26 @@ GroundTruth SimFlight::ground_truth(const OutcomeThresholds& th) const {
         g.max_armed_touchdown_speed_m_s = std::max(g.max_armed_touchdown_speed_m_s, v);
     }
   }
-  g.crashed = g.max_armed_touchdown_speed_m_s > th.touchdown_speed_m_s || g.motors_stopped_height_m > th.cut_height_m;
+  // Anything but a leg tip touching the ground while armed (a propeller or motor in the ground, the
+  // drone on its back or side): a crash.
+  if (const plant::GroundContact* gc = plant_->ground()) {
+    const double armed_at = stack_->loop().first_armed_time_s();
+    for (int k = 0; k < std::min(gc->frame_contacts(), plant::GroundContact::kMaxEvents); ++k) {
+      const plant::FrameContactEvent& e = gc->frame_contact(k);
+      if (e.t_s + 1e-9 < armed_at || !(e.t_s <= last_armed_t_ + 1.5 / o_.loop.rate_hz || still_armed)) continue;
+      g.frame_contact_while_armed = true;
+      g.frame_contact = fmt::format("{} {} at {:.3f} s", plant::to_string(e.part), e.index, e.t_s);
+      break;
+    }
+  }
+  g.crashed = g.max_armed_touchdown_speed_m_s > th.touchdown_speed_m_s || g.motors_stopped_height_m > th.cut_height_m ||
+              g.frame_contact_while_armed;
   g.lost_control = p_over_longest_ > th.error_hold_s || r_over_longest_ > th.error_hold_s;
   return g;
 }
 
 FlightOutcome SimFlight::outcome() const {
-  FlightOutcome r = flight_outcome(log_, stack_->loop(), stack_->operator_logic());
+  FlightOutcome r = flight_outcome(log_, stack_->loop(), stack_->operator_logic(), outcome_thresholds(airframe_.file));
   const plant::GroundContact* g = plant_->ground();
   if (!g) return r;
   // Ground truth: lift-off = the last leg leaves the ground (after arming, staying up 0.2 s);
@@ -339,7 +352,7 @@ FlightOutcome SimFlight::outcome() const {
   const auto& st = plant_->state();
   r.landed = r.takeoff_at_s.has_value() && g->legs_in_contact() > 0 && st.velocity_m_s.norm() < 0.1 &&
              stack_->loop().arming().state() != ArmState::Armed;
-  classify_outcome(r, log_);
+  classify_outcome(r, log_, outcome_thresholds(airframe_.file));
   return r;
 }
 

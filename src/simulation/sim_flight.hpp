@@ -101,7 +101,8 @@ struct SimFlightOptions {
 // from what the flight software measured or logged: the independent check of a flight's
 // outcome (tests, `momav bench safety`). Errors are against the set-point the loop flew each
 // armed tick; a crash by the truth is a touchdown faster than `touchdown_speed_m_s` while
-// armed, or the motors stopped more than `cut_height_m` above the true arming height.
+// armed, the motors stopped more than `cut_height_m` above the true arming height, or any part
+// but a leg tip touching the ground while armed (plant/ground_contact.hpp).
 struct GroundTruth {
   double max_position_error_m = 0, max_orientation_error_deg = 0;  // true pose vs set-point, armed ticks
   double longest_position_excursion_s = 0;     // longest run of armed ticks with the true position error > 0.5 m
@@ -110,6 +111,9 @@ struct GroundTruth {
   double max_touchdown_speed_m_s = 0;          // fastest touchdown after take-off, armed or not
   double motors_stopped_height_m = 0;          // true height over the arming height at the last armed tick
   bool ever_armed = false;
+  // A part other than a leg tip (propeller, motor, hull) touched the ground while armed: a crash.
+  bool frame_contact_while_armed = false;
+  std::string frame_contact;  // the first such contact, e.g. "propeller 2 at 35.204 s"
   bool crashed = false, lost_control = false;  // by the thresholds of OutcomeThresholds
 };
 
