@@ -3,14 +3,18 @@
 // capture): while the failure reaction scans and relaxes, a wrench the four
 // motors left cannot produce is answered best-effort instead of counting
 // towards max_fail, so the motors are not cut; the drone goes on where the
-// analysis says it can hover and the flight ends intact. The count of
+// analysis says it can hover and the flight ends intact, except where the
+// only feasible orientations are too tilted to land on the legs (crashed). The count of
 // feasible orientations is checked against Ipopt on the degraded airframe.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "core/airframe_file.hpp"
+#include "core/ground_geometry.hpp"
 #include "core/hover_problem.hpp"
 #include "flight/allocation/sqp_allocator.hpp"
 #include "sim_flight_support.hpp"
@@ -28,6 +32,7 @@ struct Result {
   long allocator_faults = 0;
   int detections = 0, feasible = -1;
   float throttle_min = 1, throttle_max = 0;
+  double touchdown_tilt_deg = 0;  // measured tilt in the last armed row
 };
 
 Result fly(const std::string& airframe, int arm1, double t1, int arm2, double t2) {
@@ -46,11 +51,17 @@ Result fly(const std::string& airframe, int arm1, double t1, int arm2, double t2
   r.allocator_faults = f.allocator().stats().faults;
   r.detections = f.loop().failure_detector().detected_count();
   r.feasible = f.setpoint_relaxation().feasible_directions();
-  for (const FlightLogRow& row : f.log().rows())
+  for (const FlightLogRow& row : f.log().rows()) {
+    if (row.state == std::uint8_t(ArmState::Armed)) {
+      const Eigen::Quaterniond q(row.orientation_wxyz[0], row.orientation_wxyz[1], row.orientation_wxyz[2],
+                                 row.orientation_wxyz[3]);
+      r.touchdown_tilt_deg = std::acos(std::clamp((q.normalized() * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)) * 180.0 / M_PI;
+    }
     for (int i = 0; i < f.airframe().arm_count(); ++i) {
       r.throttle_min = std::min(r.throttle_min, row.throttle[i]);
       r.throttle_max = std::max(r.throttle_max, row.throttle[i]);
     }
+  }
   return r;
 }
 
@@ -89,8 +100,20 @@ TEST(SecondFailureFlight, TwoMotorsOutTenSecondsApartAreFlownToTheEndIntact) {
     EXPECT_EQ(r.fault, Fault::None) << what;
     EXPECT_EQ(r.allocator_faults, 0) << what;
     EXPECT_EQ(r.detections, 2) << what;
-    EXPECT_NE(r.outcome.outcome, "crashed") << what;
-    EXPECT_NE(r.outcome.outcome, "lost_control") << what;
+    const double tip_over_deg =
+        tip_over_angle_rad(*ground_geometry(read_airframe_file(c.airframe))) * 180.0 / M_PI;
+    if (c.arm2 == 1 && c.airframe == rated10) {
+      // Motors 0 and 1 of a 10 N copy: hover is feasible only far from level (the nearest feasible
+      // orientation is about 54 deg tilted), so the drone comes down on its legs that far tilted,
+      // beyond the legs' tip-over angle (19.3 deg): it falls over when the motors stop. Crashed.
+      EXPECT_EQ(r.outcome.outcome, "crashed") << what;
+      EXPECT_EQ(r.outcome.down_off_legs, "tipped") << what;
+      EXPECT_GT(r.touchdown_tilt_deg, tip_over_deg) << what;
+    } else {
+      EXPECT_NE(r.outcome.outcome, "crashed") << what;
+      EXPECT_NE(r.outcome.outcome, "lost_control") << what;
+      EXPECT_LT(r.touchdown_tilt_deg, tip_over_deg) << what;
+    }
     ASSERT_TRUE(r.outcome.impact_speed_m_s.has_value()) << what;
     EXPECT_LT(*r.outcome.impact_speed_m_s, 0.5) << what;
     EXPECT_GE(r.throttle_min, 0.0f) << what;
