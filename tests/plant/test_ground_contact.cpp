@@ -2,6 +2,9 @@
 // drop, friction holding against a small side force, the file section.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/airframe.hpp"
 #include "core/airframe_file.hpp"
 #include "io/errors.hpp"
@@ -118,4 +121,75 @@ TEST(GroundContact, BadSectionIsInputErrorNamingTheField) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "ground_contact.spring");
   }
+}
+
+namespace {
+// The whole frame (legs, hull, motors, propellers at the arms' rest angle) with the airframe.
+struct FrameDrop {
+  Airframe af = load_airframe(test::geometry("momav"));
+  GroundContactParams p = *load_ground_contact(test::geometry("momav"));
+  RigidBody body{2.5, Eigen::Vector3d(0.0214, 0.0192, 0.0208)};
+  GroundContact g{p, af};
+  void run(double seconds) {
+    for (int k = 0; k < int(seconds / 0.001); ++k) {
+      Eigen::Vector3d f = Eigen::Vector3d::Zero(), m = Eigen::Vector3d::Zero();
+      g.add_wrench(body.state(), k * 0.001, f, m);
+      body.step(f, m, 0.001);
+    }
+  }
+  double tilt_deg() const {
+    return std::acos(std::clamp((body.state().orientation * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)) * 180 / M_PI;
+  }
+};
+}  // namespace
+
+// Dropped upside down, the drone rests on the three upper propellers (arms 0, 2, 4 at z = 0.1091 m,
+// discs normal to the thrust at angle 0, whose z component is 1/sqrt(3)): each disc reaches
+// 0.1091 + 0.105 sqrt(1 - 1/3) = 0.1948 m from the body plane, so the origin rests that far over the
+// ground less one static compression: z = -0.22 + d + 0.1948 - d = -0.0252 m (d = m g / (3 k), the
+// same on the legs and the discs). Leg tips only, it sank to -0.44 m.
+TEST(GroundContact, InvertedDropRestsOnThePropellersAndIsAFrameContact) {
+  FrameDrop d;
+  d.body.state().position_m = Eigen::Vector3d(0, 0, 0.05);
+  d.body.state().orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  d.run(3.0);
+  const double disc = 0.1091 + 0.105 * std::sqrt(1.0 - 1.0 / 3.0);
+  EXPECT_NEAR(d.body.state().position_m.z(), -0.22 + disc, 0.003);
+  EXPECT_GT(d.body.state().position_m.z(), -0.05);
+  EXPECT_LT(d.body.state().velocity_m_s.norm(), 1e-3);
+  EXPECT_EQ(d.g.legs_in_contact(), 0);
+  EXPECT_EQ(d.g.frame_points_in_contact(), 3);
+  ASSERT_GE(d.g.frame_contacts(), 3);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(d.g.frame_contact(k).part, ContactPart::Propeller);
+    EXPECT_EQ(d.g.frame_contact(k).index % 2, 0);  // the upper arms 0, 2, 4
+  }
+  // Legs only (the old model): nothing holds the inverted body up.
+  Drop legs;
+  legs.p.hull_m.clear();
+  legs.g = std::make_unique<GroundContact>(legs.p, 2.5, 9.80665);
+  legs.body.state().position_m = Eigen::Vector3d(0, 0, 0.05);
+  legs.body.state().orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  legs.run(1.0);
+  EXPECT_LT(legs.body.state().position_m.z(), -0.3);
+}
+
+// Touching down tilted beyond the legs' tip-over angle over an edge (19.3 deg: the two front legs
+// at x = 0.0772 m, 0.22 m deep) it falls over on to a motor or propeller; within it (10 deg) it
+// settles on its three legs and nothing else touches.
+TEST(GroundContact, TiltedTouchBeyondTheTipOverAngleFallsOnToTheFrame) {
+  FrameDrop over;
+  over.body.state().position_m = Eigen::Vector3d(0, 0, 0.01);
+  over.body.state().orientation = Eigen::Quaterniond(Eigen::AngleAxisd(35 * M_PI / 180, Eigen::Vector3d::UnitY()));
+  over.run(3.0);
+  EXPECT_GT(over.g.frame_contacts(), 0);
+  EXPECT_GT(over.tilt_deg(), 40.0);
+  EXPECT_LT(over.g.legs_in_contact(), 3);
+  FrameDrop stand;
+  stand.body.state().position_m = Eigen::Vector3d(0, 0, 0.01);
+  stand.body.state().orientation = Eigen::Quaterniond(Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitY()));
+  stand.run(3.0);
+  EXPECT_EQ(stand.g.frame_contacts(), 0);
+  EXPECT_EQ(stand.g.legs_in_contact(), 3);
+  EXPECT_LT(stand.tilt_deg(), 2.0);
 }
