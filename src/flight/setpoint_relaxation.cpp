@@ -244,8 +244,8 @@ void SetpointRelaxation::landing_step(RelaxationStep& out, double now, double dt
   // The measured tilt from where the set-point ends (level, or relaxed from it): the shaper that
   // follows may still lag the set-point, so the drone itself must be there.
   const double tilt = tilt_between_rad(measured, relax_landing_ ? out_q_ : land_target_);
-  if (!level_started_) {
-    level_.begin(z_.p, rest_z_, tilt);
+  if (!level_started_) {  // level already? Measured against level itself (the relaxed set-point still follows the command)
+    level_.begin(z_.p, rest_z_, tilt_between_rad(measured, land_target_));
     level_started_ = true;
   }
   const bool setpoint_level = land_q_.angularDistance(land_target_) < 1e-9 &&
