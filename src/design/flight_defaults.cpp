@@ -112,6 +112,16 @@ FlightDefaults complete_for_flight(Airframe& af, const std::string& ref_path) {
       tips.push_back(tip);
     }
     g["legs_m"] = tips;
+    if (gc["hull_m"] && gc["hull_m"].IsSequence()) {  // the hull scales with the frame, the propellers stay
+      YAML::Node hull(YAML::NodeType::Sequence);
+      for (const auto& pt : gc["hull_m"]) {
+        YAML::Node q(YAML::NodeType::Sequence);
+        q.SetStyle(YAML::EmitterStyle::Flow);
+        for (int k = 0; k < 3; ++k) q.push_back(short_number(pt[k].as<double>() * lr));
+        hull.push_back(q);
+      }
+      g["hull_m"] = hull;
+    }
     scale(g, {"stiffness_N_m", "damping_N_s_m"}, mr);
     sections["ground_contact"] = g;
     out.notes.push_back(fmt::format("ground_contact: 3 legs at radius {:.3f} m, tips {:.3f} m below the body origin "
