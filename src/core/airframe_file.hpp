@@ -9,7 +9,8 @@
 //   allocator          parse_allocator_section (flight/allocation/allocator_settings.hpp)
 //   pose_controller    parse_pose_controller_section (flight/pose_controller.hpp)
 //   flight             parse_flight_section (flight/setpoint_relaxation.hpp)
-//   ground_contact     plant::parse_ground_contact_section (plant/ground_contact.hpp)
+//   ground_contact     parse_ground_geometry (core/ground_geometry.hpp: legs, propellers, hull),
+//                      plant::parse_ground_contact_section (plant/ground_contact.hpp: the contact model)
 //
 // The parser stays apart from the model: Airframe holds no YAML. The writer
 // (airframe_yaml) is the reader's inverse for every field of the model.

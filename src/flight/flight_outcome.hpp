@@ -78,7 +78,8 @@ struct OutcomeThresholds {
   double position_error_m = 0.5;
   double orientation_error_deg = 30.0;
   double error_hold_s = 0.5;
-  // The ground rule (above); without a geometry it is not applied.
+  // The ground rule (above); without a geometry it is not applied. It takes the arming height for
+  // the rest height on the legs: a flight armed in the air (simulated hover starts) must not use it.
   std::optional<core::GroundGeometry> ground;
   std::vector<Eigen::Vector3d> motors_m;  // the arms' positions (body frame)
   double ground_tolerance_m = 0.01, sunk_m = 0.05, ground_hold_s = 0.1;

@@ -313,7 +313,10 @@ GroundTruth SimFlight::ground_truth(const OutcomeThresholds& th) const {
 }
 
 FlightOutcome SimFlight::outcome() const {
-  FlightOutcome r = flight_outcome(log_, stack_->loop(), stack_->operator_logic(), outcome_thresholds(airframe_.file));
+  // The ground rule counts from the arming height as the rest height: only for a flight armed on the ground.
+  OutcomeThresholds th = outcome_thresholds(airframe_.file);
+  if (!o_.start_on_ground) th.ground.reset();
+  FlightOutcome r = flight_outcome(log_, stack_->loop(), stack_->operator_logic(), th);
   const plant::GroundContact* g = plant_->ground();
   if (!g) return r;
   // Ground truth: lift-off = the last leg leaves the ground (after arming, staying up 0.2 s);
@@ -354,7 +357,7 @@ FlightOutcome SimFlight::outcome() const {
   const auto& st = plant_->state();
   r.landed = r.takeoff_at_s.has_value() && g->legs_in_contact() > 0 && st.velocity_m_s.norm() < 0.1 &&
              stack_->loop().arming().state() != ArmState::Armed;
-  classify_outcome(r, log_, outcome_thresholds(airframe_.file));
+  classify_outcome(r, log_, th);
   return r;
 }
 
