@@ -150,32 +150,32 @@ TEST(LevelFirstLanding, LandingRequestedUpsideDownTurnsLevelAtHeightThenLands) {
   EXPECT_EQ(B.outcome.outcome, "crashed");
 }
 
-TEST(LevelFirstLanding, SignalDuringTheRollRevolutionsLandsLevel) {
+// A paper trajectory as `momav fly --sim` flies it (2 s rests, centred at 1 m); the landing that
+// matters begins at request_t.
+Landing fly_paper(TrajectoryKind kind, const SimFlightOptions& o, double request_t) {
   SetpointTrajectoryOptions so;
   so.rest_s = 2.0;
   so.origin_m = Eigen::Vector3d(0, 0, 1);
-  TrajectorySetpoints sp{SetpointTrajectory(TrajectoryKind::RollRevolutions, so)};
-  SimFlightOptions o = test::as_momav_fly_sim();
-  o.injections.push_back(parse_injection("signal:INT@31.204", 6));
+  TrajectorySetpoints sp{SetpointTrajectory(kind, so)};
   SimFlight f(o, sp);
   f.run();
-  io::set_interrupted(false);
-  const Landing L = examine(f, 31.2);
+  io::set_interrupted(false);  // a signal injection's flag, for the next test
+  return examine(f, request_t);
+}
+
+TEST(LevelFirstLanding, SignalDuringTheRollRevolutionsLandsLevel) {
+  SimFlightOptions o = test::as_momav_fly_sim();
+  o.injections.push_back(parse_injection("signal:INT@31.204", 6));
+  const Landing L = fly_paper(TrajectoryKind::RollRevolutions, o, 31.2);
   EXPECT_EQ(L.outcome.outcome, "aborted");  // a signal ended the flight; the drone is down intact
   EXPECT_GT(L.tilt_at_request_deg, 2 * kToleranceDeg);  // the landing began well tilted
   expect_level_and_intact(L, "signal:INT@31.204 during roll-revolutions");
 }
 
 TEST(LevelFirstLanding, TimeLimitMidOrientationSweepLandsLevel) {
-  SetpointTrajectoryOptions so;
-  so.rest_s = 2.0;
-  so.origin_m = Eigen::Vector3d(0, 0, 1);
-  TrajectorySetpoints sp{SetpointTrajectory(TrajectoryKind::OrientationSweep, so)};
   SimFlightOptions o = test::as_momav_fly_sim();
   o.max_duration_s = 25.0;
-  SimFlight f(o, sp);
-  f.run();
-  const Landing L = examine(f, 25.0);
+  const Landing L = fly_paper(TrajectoryKind::OrientationSweep, o, 25.0);
   EXPECT_EQ(L.outcome.outcome, "landed");
   EXPECT_GT(L.tilt_at_request_deg, 2 * kToleranceDeg);
   expect_level_and_intact(L, "--duration 25 during orientation-sweep");
