@@ -3,6 +3,9 @@
 // loop, and the link-loss reactions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include "flight/operator/remote_script.hpp"
@@ -275,4 +278,51 @@ TEST(OperatorFlight, LogReportsTheRadioLinkStateTickByTick) {
   plain.run();
   ASSERT_FALSE(plain.log().rows().empty());
   for (const FlightLogRow& r : plain.log().rows()) ASSERT_EQ(r.radio_link, 0) << r.t_s;
+}
+
+namespace {
+double row_tilt(const FlightLogRow& r) {
+  const Eigen::Quaterniond q(r.orientation_wxyz[0], r.orientation_wxyz[1], r.orientation_wxyz[2], r.orientation_wxyz[3]);
+  return std::acos(std::clamp((q.normalized() * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)) * 180.0 / M_PI;
+}
+}  // namespace
+
+// The link lost with the roll stick at full (90 deg, taranis.yaml): the landing holds its height while
+// the navigator turns roll to 0 (at least 90 deg / 1.571 rad/s = 1 s), then descends; it touches
+// down level on its legs and nothing else touches the ground.
+TEST(OperatorFlight, LinkLossLandingRolledNinetyDegreesLevelsFirst) {
+  Sticks rolled = armed_up();
+  rolled.roll = 1.0;
+  Sticks lost = rolled;
+  lost.link = false;
+  Flight fl({row(0, Sticks{}), row(1, armed_low()), row(2, armed_up(0.5)), row(3, armed_up()), row(5, rolled),
+             row(10, lost), row(25, lost)});
+  const FlightOutcome o = fl.run();
+  ASSERT_TRUE(o.failsafe.has_value());
+  EXPECT_EQ(*o.failsafe, "link_loss_land");
+  EXPECT_EQ(o.outcome, "failsafe_landed");
+  const GroundTruth g = fl.f->ground_truth();
+  EXPECT_FALSE(g.crashed) << g.frame_contact;
+  EXPECT_EQ(fl.f->plant().ground()->frame_contacts(), 0);
+  ASSERT_TRUE(o.impact_speed_m_s.has_value());
+  EXPECT_LT(*o.impact_speed_m_s, 0.5);
+  double loss_t = -1, descend_t = -1;
+  for (int k = 0; k < fl.f->log().events(); ++k) {
+    const char* e = fl.f->log().event_text(k);
+    if (loss_t < 0 && std::strstr(e, "radio link lost")) loss_t = std::atof(e + 2);
+    if (descend_t < 0 && std::strstr(e, "landing: level (tilt")) descend_t = std::atof(e + 2);
+  }
+  ASSERT_GT(loss_t, 0);
+  ASSERT_GT(descend_t, loss_t);
+  EXPECT_GE(descend_t - loss_t, (M_PI / 2) / 1.571 - 0.05);
+  double z_loss = -1, min_z_tilted = 1e9, max_tilt_low = 0, tilt_loss = 0;
+  for (const FlightLogRow& r : fl.f->log().rows()) {
+    if (r.t_s < loss_t || r.state != std::uint8_t(ArmState::Armed)) continue;
+    if (z_loss < 0) z_loss = r.position_m[2], tilt_loss = row_tilt(r);
+    if (row_tilt(r) > 20.0) min_z_tilted = std::min(min_z_tilted, double(r.position_m[2]));
+    if (r.position_m[2] < 0.1) max_tilt_low = std::max(max_tilt_low, row_tilt(r));
+  }
+  EXPECT_GT(tilt_loss, 80.0);
+  EXPECT_GT(min_z_tilted, z_loss - 0.05);  // tilted, the height was held
+  EXPECT_LE(max_tilt_low, 11.0);           // down level
 }
