@@ -1,7 +1,7 @@
 // The `ground_contact:` section of an airframe file (sim/ground_contact.hpp).
 // Accepted legs are 3 to 16 finite tips within 5 m, the constants finite and
 // non-negative (stiffness positive).
-// fuzz-sources: plant/ground_contact.cpp
+// fuzz-sources: plant/ground_contact.cpp core/ground_geometry.cpp
 // yaml-cpp costs about 1 us per input byte in this build, so inputs stay within
 // 1 KB (the seeds of corpus/<name>/ fit).
 // fuzz-args: -max_len=1024
