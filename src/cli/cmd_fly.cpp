@@ -158,6 +158,10 @@ nlohmann::json outcome_json(const FlightOutcome& o) {
           {"motors_stopped_at_height_m", opt(o.cut_height_m)},
           {"down_off_legs", o.down_off_legs.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.down_off_legs)},
           {"down_off_legs_at_s", opt(o.down_off_legs_at_s)},
+          {"blind_return", o.blind_s ? nlohmann::json{{"blind_s", *o.blind_s},
+                                                      {"position_error_m", *o.blind_position_error_m},
+                                                      {"orientation_error_deg", *o.blind_orientation_error_deg}}
+                                     : nlohmann::json(nullptr)},
           {"pose_rejections",
            {{"non_finite", o.pose_rejected[0]},
             {"outside_volume", o.pose_rejected[1]},

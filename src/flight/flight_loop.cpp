@@ -140,6 +140,7 @@ void FlightLoop::pose_failsafe(double now, bool fresh) {
       stale_.hold(now, polyfit ? e.position_m : pose_sample_.position_m, v_measured_,
                   polyfit ? e.orientation : pose_sample_.orientation, w_measured_, age);
     stale_.descend(now, z_armed_);
+    blind_since_ = last_pose_t_;  // the last pose before the loss
     failsafe_ = "stale_pose";
     log_event(now,
               "FAILSAFE stale_pose: %s; descending open-loop at %.2f m/s from the predicted pose (rotation "
@@ -149,6 +150,15 @@ void FlightLoop::pose_failsafe(double now, bool fresh) {
     return;
   }
   if (fresh && stale_.descending()) {
+    // How far the open-loop prediction was from the drone when the pose came back: beyond the
+    // outcome's bounds it was out of control while nobody could see it (flight_outcome.hpp).
+    const double pe = (pose_sample_.position_m - stale_.predicted_position()).norm();
+    const double oe = pose_sample_.orientation.angularDistance(stale_.orientation()) * 180.0 / M_PI;
+    const double blind = now - blind_since_;
+    if (!blind_return_.seen || pe > blind_return_.position_error_m || oe > blind_return_.orientation_error_deg)
+      blind_return_ = {true, now, blind, pe, oe};
+    log_event(now, "pose back after %.2f s without one: %.2f m and %.1f deg from the open-loop prediction", blind, pe,
+              oe);
     stale_.end();
     shaper_.reset(pose_sample_.position_m, pose_sample_.orientation);
     if (relax_) {

@@ -108,6 +108,14 @@ struct FlightLoopOptions {
 class OperatorLogic;
 class SetpointRelaxation;
 
+// A pose back during the stale-pose descent, against the open-loop prediction it replaces (the
+// largest such return of the flight).
+struct BlindReturn {
+  bool seen = false;
+  double t_s = 0, blind_s = 0;  // when it came back, and how long there was none (since the last one)
+  double position_error_m = 0, orientation_error_deg = 0;
+};
+
 class FlightLoop {
  public:
   FlightLoop(const core::Airframe& airframe, Allocator& allocator, PoseController& controller, hw::MomavLink& link,
@@ -135,6 +143,7 @@ class FlightLoop {
   // SIGINT/SIGTERM seen by the loop (poll_interrupt): the first lands, a second cuts.
   int signals() const { return signals_; }
   bool completed() const { return completed_; }  // the set-points were flown to their end
+  const BlindReturn& blind_return() const { return blind_return_; }
   // The landing that ran was the relaxation's reaction to a detected failure.
   bool failure_landing() const { return relaxation_landing() && !landing_requested_; }
   bool hangup_seen() const { return hangup_seen_; }
@@ -244,6 +253,8 @@ class FlightLoop {
   int wrench_rejections_ = 0;
   bool wrench_prev_ = false;
   bool floor_logged_ = false;  // the set-point floor's event, once per flight
+  double blind_since_ = 0;     // the last pose before the stale-pose descent began
+  BlindReturn blind_return_;
   FailureDetector detector_;
   SetpointRelaxation* relax_ = nullptr;
   const char* landing_request_ = nullptr;

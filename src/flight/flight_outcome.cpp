@@ -60,6 +60,11 @@ FlightOutcome observe(const FlightLog& log, const FlightLoop& loop, const Operat
   r.pose_rejected[2] = pr.not_advancing;
   r.pose_rejected[3] = pr.jump;
   if (loop.first_armed_time_s() >= 0) r.armed_at_s = loop.first_armed_time_s();
+  if (const BlindReturn& b = loop.blind_return(); b.seen) {
+    r.blind_s = b.blind_s;
+    r.blind_position_error_m = b.position_error_m;
+    r.blind_orientation_error_deg = b.orientation_error_deg;
+  }
   const auto& rows = log.rows();
   if (rows.empty()) return r;
   r.max_height_m = rows.front().position_m[2];
@@ -171,6 +176,17 @@ void classify_outcome(FlightOutcome& r, const FlightLog& log, const OutcomeThres
       if (bad_since < 0) bad_since = x.t_s;
       if (x.t_s - bad_since > t.error_hold_s) lost = true;
     }
+  }
+  if (r.blind_s) {
+    r.max_position_error_m = std::max(r.max_position_error_m, *r.blind_position_error_m);
+    r.max_orientation_error_deg = std::max(r.max_orientation_error_deg, *r.blind_orientation_error_deg);
+    // Beyond the bounds on return: for how long? Unseen. An open-loop drift from a constant force or
+    // torque error grows with the square of the time, e(t) = E (t / T)^2 over the blind time T, so it
+    // was beyond a bound b for T (1 - sqrt(b / E)) of it.
+    const double ratio = std::max(*r.blind_position_error_m / t.position_error_m,
+                                  *r.blind_orientation_error_deg / t.orientation_error_deg);
+    if (!std::isfinite(ratio) || (ratio > 1.0 && *r.blind_s * (1.0 - 1.0 / std::sqrt(ratio)) > t.error_hold_s))
+      lost = true;
   }
   const bool hard_impact = r.impact_speed_m_s && *r.impact_speed_m_s > t.touchdown_speed_m_s;
   const bool cut_high = r.cut_height_m && *r.cut_height_m > t.cut_height_m;

@@ -26,7 +26,13 @@
 //                   predictions, not measurements, and are not judged;
 //   lost_control    position error beyond position_error_m or orientation
 //                   error beyond orientation_error_deg for longer than
-//                   error_hold_s while armed;
+//                   error_hold_s while armed; or a pose back during the
+//                   stale-pose descent that far from the open-loop
+//                   prediction, after a blind time T long enough that a drift
+//                   growing with the square of the time, E (t / T)^2 to the
+//                   error E found on return, was beyond the bound b for more
+//                   than error_hold_s: T (1 - sqrt(b / E)) (the drone was out
+//                   of control while nobody could see it);
 //   aborted         a signal ended the flight;
 //   failsafe_landed a failsafe ran (fault, link-loss landing, failure landing)
 //                   and the drone is down intact;
@@ -69,6 +75,8 @@ struct FlightOutcome {
   std::optional<double> cut_height_m;       // height over the arming height where the motors stopped last
   std::optional<double> down_off_legs_at_s;  // first time the drone was down tipped over or sunk (armed)
   std::string down_off_legs;                 // "tipped" or "sunk" (empty: never)
+  // The largest pose back during a stale-pose descent against its prediction (FlightLoop::blind_return).
+  std::optional<double> blind_s, blind_position_error_m, blind_orientation_error_deg;
   std::string outcome;  // completed | landed | failsafe_landed | crashed | lost_control | aborted
 };
 

@@ -66,3 +66,40 @@ TEST(FlightOutcomeGround, DownOffTheLegsIsCrashedOnTheLegsIsNot) {
   // The open-loop descent's predicted rows (error columns 0) are not judged.
   EXPECT_EQ(judge(-0.025, quaternion_zyx(M_PI, 0, 0), true).outcome, "completed");
 }
+
+// A pose back during the stale-pose descent, far from the open-loop prediction: out of control while
+// nobody could see it when a drift growing with the square of the time, E (t / T)^2 over the blind
+// time T, was beyond the bound b for more than 0.5 s, i.e. T (1 - sqrt(b / E)) > 0.5 s.
+TEST(FlightOutcomeGround, APoseBackFarFromThePredictionIsLostControlWhenTheDriftLastedLongEnough) {
+  FlightLog log;
+  log.reserve(10);
+  for (int k = 0; k < 5; ++k) {
+    FlightLogRow row{};
+    row.t_s = k / 250.0;
+    row.state = std::uint8_t(k < 4 ? ArmState::Armed : ArmState::Disarmed);
+    row.position_error_mm = 3.0f;
+    row.orientation_error_deg = 0.5f;
+    log.append(row);
+  }
+  auto judge_blind = [&](double blind_s, double pe_m, double oe_deg) {
+    FlightOutcome r;
+    r.failsafe = "stale_pose";
+    r.blind_s = blind_s;
+    r.blind_position_error_m = pe_m;
+    r.blind_orientation_error_deg = oe_deg;
+    classify_outcome(r, log, OutcomeThresholds{});
+    return r;
+  };
+  // 2 s blind, 2 m off (E / b = 4): beyond 0.5 m for 2 (1 - 1/2) = 1 s.
+  EXPECT_EQ(judge_blind(2.0, 2.0, 5.0).outcome, "lost_control");
+  // 2 s blind, 120 deg off (E / b = 4 on the 30 deg bound): 1 s.
+  EXPECT_EQ(judge_blind(2.0, 0.1, 120.0).outcome, "lost_control");
+  // 2 s blind, 0.605 m off (E / b = 1.21): beyond the bound for 2 (1 - 1/1.1) = 0.18 s only.
+  const FlightOutcome short_excursion = judge_blind(2.0, 0.605, 5.0);
+  EXPECT_EQ(short_excursion.outcome, "failsafe_landed");
+  EXPECT_DOUBLE_EQ(short_excursion.max_position_error_m, 0.605);  // the evidence is reported
+  // Within the bounds: the prediction held.
+  EXPECT_EQ(judge_blind(3.0, 0.3, 20.0).outcome, "failsafe_landed");
+  // 0.4 s blind: never 0.5 s beyond, whatever the error.
+  EXPECT_EQ(judge_blind(0.4, 5.0, 170.0).outcome, "failsafe_landed");
+}
