@@ -155,6 +155,14 @@ class LimitedServer final : public httplib::Server {
     });
   }
 
+  // cpp-httplib listens with a backlog of 5 (in Debian's library build, where its
+  // CPPHTTPLIB_LISTEN_BACKLOG cannot be changed): a burst of connections (a browser's, or many
+  // half-open ones) overflows it, the kernel drops the next SYN and the client retries it after 1 s:
+  // a poll that waits 1 s. Listening again on the bound socket raises the backlog.
+  void widen_backlog(int backlog) {
+    if (svr_sock_ != INVALID_SOCKET) ::listen(svr_sock_, backlog);
+  }
+
  private:
   static constexpr int kSpareWorkers = 4;
   static constexpr int kKeepAliveRequests = 100;
@@ -308,6 +316,7 @@ MonitorServer::MonitorServer(const MonitorServerOptions& o, MonitorState& state,
       throw InputError("", "MonitorServerOptions.port", "cannot bind 127.0.0.1:" + std::to_string(o.port) + " (in use?)");
     port_ = o.port;
   }
+  static_cast<LimitedServer&>(*srv_).widen_backlog(256);
 }
 
 MonitorServer::~MonitorServer() { stop(); }
